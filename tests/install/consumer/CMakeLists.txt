@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(marlo_consumer LANGUAGES CXX)
+find_package(marlo REQUIRED)
+add_executable(consumer main.cc)
+target_link_libraries(consumer PRIVATE marlo::systems)
+target_compile_features(consumer PRIVATE cxx_std_20)
