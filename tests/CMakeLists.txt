@@ -3,6 +3,8 @@ include(GoogleTest)
 # test binary.
 file(GLOB_RECURSE marlo_test_lists CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
+# The install test's consumer project is configured by that test, not here.
+list(FILTER marlo_test_lists EXCLUDE REGEX "/install/consumer/")
 list(SORT marlo_test_lists)
 foreach(list_file ${marlo_test_lists})
   get_filename_component(dir "${list_file}" DIRECTORY)
