@@ -18,7 +18,9 @@ foreach(dir systems plants gait learning render diagrams)
       FILES_MATCHING PATTERN "*.h" PATTERN "internal" EXCLUDE)
   endif()
 endforeach()
-install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/marlo)
+if(EXISTS "${PROJECT_SOURCE_DIR}/models")
+  install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/marlo)
+endif()
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/marloConfig.cmake.in
   ${PROJECT_BINARY_DIR}/marloConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/marlo)

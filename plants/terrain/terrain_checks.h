@@ -1,0 +1,28 @@
+#pragma once
+// The range checks of each terrain kind, shared by the C++ factories and the
+// YAML reader so that both enforce the same rules (docs/terrain.md). Each
+// throws TerrainError with `locate(field)` in front of the reason, so the YAML
+// reader can name the file, key and line and the factories the function.
+
+#include <functional>
+#include <string>
+
+#include "plants/terrain/terrain.h"
+
+namespace marlo::plants::terrain_checks {
+
+using FieldLocator = std::function<std::string(const std::string& field)>;
+
+inline constexpr double kMaxSlopeDeg = 25;
+inline constexpr double kMaxWaveAmplitude = 0.5;  // m
+// Steepest allowed wave, 2 pi A / L: 45 deg.
+inline constexpr double kMaxWaveSteepness = 1.0;
+inline constexpr double kMaxBlockHeight = 1.0;  // m
+inline constexpr double kMaxBlockCount = 1e6;
+
+void Check(const FlatTerrain& terrain, const FieldLocator& locate);
+void Check(const SlopeTerrain& terrain, const FieldLocator& locate);
+void Check(const WaveFieldTerrain& terrain, const FieldLocator& locate);
+void Check(const RandomBlocksTerrain& terrain, const FieldLocator& locate);
+
+}  // namespace marlo::plants::terrain_checks
