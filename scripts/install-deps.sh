@@ -8,7 +8,7 @@ packages=(
   libsimbody-dev libeigen3-dev libnlopt-cxx-dev liburdfdom-dev libtinyxml2-dev
   libosmesa6-dev libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsvm-dev
-  ffmpeg graphviz gnuplot-nox
+  zlib1g-dev ffmpeg graphviz gnuplot-nox
 )
 
 missing=()

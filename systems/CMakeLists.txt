@@ -23,13 +23,14 @@ marlo_add_library(marlo_systems
     primitives/multiplexer.cc
     primitives/pass_through.cc
     primitives/piecewise_linear_source.cc
+    primitives/push_disturbance.cc
     primitives/saturation.cc
     primitives/vector_log_sink.cc
     primitives/zero_order_hold.cc
   PUBLIC_DEPS Eigen3::Eigen Threads::Threads)
 
 # Blocks of the walking controller, added as they are written.
-foreach(sub controllers estimators policy hardware)
+foreach(sub estimators policy controllers hardware)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

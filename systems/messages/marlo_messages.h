@@ -46,4 +46,11 @@ struct MarloSensorMessage {
   std::array<double, 2> leg_force{};
 };
 
+// What the operator (a joystick, a scenario's speed profile) asks of the
+// walking controller.
+struct OperatorCommand {
+  double target_speed = 0;  // m/s, forward positive
+  bool stop = false;        // true: stop walking and go to the safe mode (joint damping)
+};
+
 }  // namespace marlo::systems

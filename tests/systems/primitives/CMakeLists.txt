@@ -7,6 +7,7 @@ marlo_add_test(systems_primitives_test
     multiplexer_test.cc
     pass_through_test.cc
     piecewise_linear_source_test.cc
+    push_disturbance_test.cc
     saturation_test.cc
     vector_log_sink_test.cc
     zero_order_hold_test.cc

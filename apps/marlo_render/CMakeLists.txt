@@ -1,0 +1,10 @@
+marlo_add_app(marlo-render
+  SOURCES
+    main.cc
+    synthetic_walk.cc
+  DEPS
+    marlo_render
+    marlo_plants_model
+    marlo_terrain
+    CLI11::CLI11
+    yaml-cpp)

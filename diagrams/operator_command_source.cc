@@ -1,0 +1,40 @@
+#include "diagrams/operator_command_source.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "diagrams/walking_simulation.h"
+
+namespace marlo::diagrams {
+
+OperatorCommandSource::OperatorCommandSource(const std::vector<SpeedSegment>& profile,
+                                             std::string name)
+    : LeafSystem(std::move(name)) {
+  if (profile.empty()) {
+    throw std::invalid_argument("OperatorCommandSource: the speed profile has no segment");
+  }
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    if (!std::isfinite(profile[i].start) || !std::isfinite(profile[i].speed) ||
+        (i > 0 && !(profile[i].start > profile[i - 1].start))) {
+      throw std::invalid_argument("OperatorCommandSource: speed_profile[" + std::to_string(i) +
+                                  "] must have a finite speed and a start after the previous one");
+    }
+    starts_.push_back(profile[i].start);
+    speeds_.push_back(profile[i].speed);
+  }
+  DeclareAbstractOutputPort<systems::OperatorCommand>(
+      "command", systems::OperatorCommand{},
+      [this](const systems::Context& context, systems::OperatorCommand* out) {
+        out->target_speed = SpeedAt(context.get_time());
+        out->stop = false;
+      },
+      systems::DirectFeedthrough::None());
+}
+
+double OperatorCommandSource::SpeedAt(double t) const {
+  std::size_t i = 0;
+  while (i + 1 < starts_.size() && t >= starts_[i + 1]) ++i;
+  return speeds_[i];
+}
+
+}  // namespace marlo::diagrams

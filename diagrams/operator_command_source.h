@@ -1,0 +1,29 @@
+#pragma once
+// OperatorCommandSource: a scripted operator, the commanded speed held
+// piecewise constant over time.
+//
+//   +-----------------------+
+//   | OperatorCommandSource | ---> command (OperatorCommand)
+//   +-----------------------+
+
+#include <vector>
+
+#include "systems/framework/leaf_system.h"
+#include "systems/messages/marlo_messages.h"
+
+namespace marlo::diagrams {
+
+struct SpeedSegment;
+
+class OperatorCommandSource final : public systems::LeafSystem {
+ public:
+  // Segments sorted by start; before the first start its speed applies.
+  explicit OperatorCommandSource(const std::vector<SpeedSegment>& profile,
+                                 std::string name = "operator");
+  double SpeedAt(double t) const;
+
+ private:
+  std::vector<double> starts_, speeds_;
+};
+
+}  // namespace marlo::diagrams

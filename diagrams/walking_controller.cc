@@ -1,0 +1,72 @@
+#include "diagrams/walking_controller.h"
+
+#include <stdexcept>
+
+#include "plants/model/marlo_kinematics.h"
+#include "plants/model/urdf_loader.h"
+#include "plants/rigid/planar_rigid_model.h"
+#include "systems/controllers/gait_supervisor.h"
+#include "systems/controllers/hzd_tracker.h"
+#include "systems/estimators/state_estimator.h"
+#include "systems/estimators/terrain_estimator.h"
+#include "systems/framework/diagram_builder.h"
+#include "systems/policy/gait_policy.h"
+
+namespace marlo::diagrams {
+
+std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerConfig& config) {
+  using namespace systems;
+  if (!(config.period > 0)) {
+    throw std::invalid_argument("WalkingControllerConfig: period must be positive, got " +
+                                std::to_string(config.period));
+  }
+  const plants::RobotDescription robot = plants::LoadRobotDescription(config.urdf);
+  const plants::MarloLegGeometry geometry = plants::MarloLegGeometryFrom(robot);
+  auto model = std::make_shared<const plants::PlanarRigidModel>(robot);
+  auto regressor = LoadGaitPolicy(config.policy);
+
+  DiagramBuilder builder("walking_controller");
+  StateEstimatorConfig estimator_config;
+  estimator_config.period = config.period;
+  estimator_config.upper_segment = geometry.thigh_length;
+  estimator_config.lower_segment = geometry.lower_leg_length;
+  auto* estimator = builder.AddSystem<StateEstimator>(estimator_config);
+  TerrainEstimatorConfig terrain_config;
+  terrain_config.period = config.period;
+  auto* terrain = builder.AddSystem<TerrainEstimator>(terrain_config);
+  GaitPolicyConfig policy_config;
+  policy_config.speed_regulation_gain = config.speed_regulation_gain;
+  auto* policy = builder.AddSystem<GaitPolicy>(regressor, policy_config);
+  GaitSupervisorConfig supervisor_config;
+  supervisor_config.period = config.period;
+  supervisor_config.foot_placement_gain = config.step_foot_placement_gain;
+  auto* supervisor = builder.AddSystem<GaitSupervisor>(supervisor_config);
+  HzdTrackerConfig tracker_config;
+  tracker_config.leg_gear_ratio = model->gear_ratio();
+  tracker_config.leg_torque_limit = model->motor_torque_limit();
+  tracker_config.foot_placement_gain = config.foot_placement_gain;
+  auto* tracker = builder.AddSystem<HzdTracker>(model, tracker_config);
+
+  builder.ExportInput(estimator->GetInputPort("sensors"), "sensors");
+  builder.ExportInput(policy->GetInputPort("command"), "command");
+  builder.ExportInput(supervisor->GetInputPort("command"), "command");
+  builder.Connect(estimator->GetOutputPort("control_state"),
+                  terrain->GetInputPort("control_state"));
+  builder.Connect(estimator->GetOutputPort("control_state"), policy->GetInputPort("control_state"));
+  builder.Connect(terrain->GetOutputPort("terrain"), policy->GetInputPort("terrain"));
+  builder.Connect(estimator->GetOutputPort("control_state"),
+                  supervisor->GetInputPort("control_state"));
+  builder.Connect(policy->GetOutputPort("alpha"), supervisor->GetInputPort("alpha"));
+  builder.Connect(estimator->GetOutputPort("control_state"),
+                  tracker->GetInputPort("control_state"));
+  builder.Connect(supervisor->GetOutputPort("tracker_command"),
+                  tracker->GetInputPort("tracker_command"));
+  builder.ExportOutput(tracker->GetOutputPort("motor_torque"), "motor_torque");
+  builder.ExportOutput(estimator->GetOutputPort("control_state"), "control_state");
+  builder.ExportOutput(supervisor->GetOutputPort("supervisor_status"), "supervisor_status");
+  builder.ExportOutput(tracker->GetOutputPort("tracking_error"), "tracking_error");
+  builder.ExportOutput(policy->GetOutputPort("policy_status"), "policy_status");
+  return builder.Build();
+}
+
+}  // namespace marlo::diagrams

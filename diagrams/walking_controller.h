@@ -1,0 +1,42 @@
+#pragma once
+// The walking controller diagram: the same diagram runs against the Simbody
+// plant (diagrams/walking_simulation.h) and against the robot's hardware I/O
+// block.
+//
+//                      +------------------------------------------------+
+//   sensors ---------->| StateEstimator -> TerrainEstimator             |
+//   (MarloSensorMsg)   |       |                |                        |
+//                      |       v                v                        |--> motor_torque [6]
+//   command ---------->| GaitSupervisor <- GaitPolicy                    |    (motor side, N m)
+//   (OperatorCommand)  |       |                                         |--> status
+//                      |       v                                         |    (ControllerStatus)
+//                      | HzdTracker (+ LateralFootPlacement in 3D)       |
+//                      +------------------------------------------------+
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "systems/framework/diagram.h"
+
+namespace marlo::diagrams {
+
+struct WalkingControllerConfig {
+  std::filesystem::path urdf;    // the robot model (the tracker's rigid model)
+  std::filesystem::path policy;  // a gait library or a learned policy file
+  double period = 1e-3;          // s, the control rate
+  bool planar = true;            // planar: hips held at zero; 3D adds foot placement
+  // GaitPolicy: the speed feature moves this fraction from the last step's
+  // speed towards the command (systems/policy/gait_policy.h).
+  double speed_regulation_gain = 1.0;
+  // GaitSupervisor: step-to-step sagittal foot placement, rad of swing-leg
+  // angle per m/s of last-step speed error (gait_supervisor.h).
+  double step_foot_placement_gain = 0.0;
+  // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
+  double foot_placement_gain = 0.3;
+};
+
+// Builds the controller; throws naming the file or field on bad input.
+std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerConfig& config);
+
+}  // namespace marlo::diagrams

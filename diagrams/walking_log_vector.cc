@@ -1,0 +1,63 @@
+#include "diagrams/walking_log_vector.h"
+
+#include "diagrams/walking_simulation.h"
+#include "plants/simbody/marlo_multibody.h"
+#include "systems/estimators/control_state.h"
+
+namespace marlo::diagrams {
+
+std::vector<std::string> WalkingLogColumns() {
+  std::vector<std::string> columns = {"base_x",  "base_y",  "base_z", "base_qw",
+                                      "base_qx", "base_qy", "base_qz"};
+  for (const char* prefix : {"q_", "dq_", "tau_"}) {
+    for (auto name : systems::kMotorNames) columns.push_back(prefix + std::string(name));
+  }
+  for (const char* name : {"theta", "dtheta", "phase", "stance", "step", "v_cmd", "v_measured",
+                           "v_hip", "push_x", "push_y", "push_z", "terrain_under_torso"}) {
+    columns.push_back(name);
+  }
+  return columns;
+}
+
+WalkingLogVector::WalkingLogVector(std::shared_ptr<const plants::Terrain> terrain,
+                                   double step_duration, std::string name)
+    : LeafSystem(std::move(name)), terrain_(std::move(terrain)), step_duration_(step_duration) {
+  DeclareAbstractInputPort<plants::MarloGroundTruth>("ground_truth");
+  DeclareAbstractInputPort<systems::ControlState>("control_state");
+  DeclareVectorInputPort("motor_torque", systems::kNumMotors);
+  DeclareAbstractInputPort<systems::OperatorCommand>("command");
+  DeclareVectorInputPort("push", 3);
+  DeclareVectorOutputPort("row", static_cast<int>(WalkingLogColumns().size()),
+                          &WalkingLogVector::CalcRow, systems::DirectFeedthrough::All(),
+                          WalkingLogColumns());
+}
+
+void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd* row) const {
+  const auto& truth = GetInputPort("ground_truth").Eval<plants::MarloGroundTruth>(context);
+  const auto& state = GetInputPort("control_state").Eval<systems::ControlState>(context);
+  const Eigen::VectorXd& torque = GetInputPort("motor_torque").Eval(context);
+  const auto& command = GetInputPort("command").Eval<systems::OperatorCommand>(context);
+  const Eigen::VectorXd& push = GetInputPort("push").Eval(context);
+  const plants::MarloPose& pose = truth.pose;
+  int i = 0;
+  for (int k = 0; k < 3; ++k) (*row)[i++] = pose.torso_position[k];
+  (*row)[i++] = pose.torso_orientation.w();
+  (*row)[i++] = pose.torso_orientation.x();
+  (*row)[i++] = pose.torso_orientation.y();
+  (*row)[i++] = pose.torso_orientation.z();
+  for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = pose.motor_angle[m];
+  for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = pose.motor_rate[m];
+  for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = torque[m];
+  (*row)[i++] = state.q[0];
+  (*row)[i++] = state.dq[0];
+  (*row)[i++] = std::min(state.time_in_step / step_duration_, 1.0);
+  (*row)[i++] = state.stance_leg;
+  (*row)[i++] = static_cast<double>(state.step_index);
+  (*row)[i++] = command.target_speed;
+  (*row)[i++] = state.previous_step_speed;
+  (*row)[i++] = pose.torso_linear_velocity.x();
+  for (int k = 0; k < 3; ++k) (*row)[i++] = push[k];
+  (*row)[i++] = terrain_->Height(pose.torso_position.x(), pose.torso_position.y());
+}
+
+}  // namespace marlo::diagrams

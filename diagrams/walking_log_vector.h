@@ -1,0 +1,32 @@
+#pragma once
+// WalkingLogVector: gathers one row of the walking log from the plant's
+// ground truth, the controller's estimate and torques, the operator command,
+// the push and the terrain under the torso (a terrain-aware logger: the
+// column terrain_under_torso lets a plot show the ground). Its output feeds
+// a VectorLogSink whose columns are WalkingLogColumns().
+//
+//   ground_truth (MarloGroundTruth) --> +------------------+
+//   control_state (ControlState) -----> |                  |
+//   motor_torque [6] -----------------> | WalkingLogVector | --> row [WalkingLogColumns().size()]
+//   command (OperatorCommand) --------> |                  |
+//   push [3] -------------------------> +------------------+
+
+#include <memory>
+
+#include "plants/terrain/terrain.h"
+#include "systems/framework/leaf_system.h"
+
+namespace marlo::diagrams {
+
+class WalkingLogVector final : public systems::LeafSystem {
+ public:
+  WalkingLogVector(std::shared_ptr<const plants::Terrain> terrain, double step_duration,
+                   std::string name = "log_row");
+
+ private:
+  void CalcRow(const systems::Context& context, Eigen::VectorXd* row) const;
+  std::shared_ptr<const plants::Terrain> terrain_;
+  double step_duration_;
+};
+
+}  // namespace marlo::diagrams

@@ -1,0 +1,126 @@
+#include "diagrams/walking_simulation.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "diagrams/operator_command_source.h"
+#include "diagrams/walking_log_vector.h"
+#include "gait/gait_library.h"
+#include "plants/model/urdf_loader.h"
+#include "plants/rigid/planar_rigid_model.h"
+#include "systems/framework/diagram_builder.h"
+#include "systems/primitives/push_disturbance.h"
+
+namespace marlo::diagrams {
+namespace {
+
+std::filesystem::path InitialStateLibrary(const WalkingSimulationConfig& config) {
+  if (!config.initial_state_library.empty()) return config.initial_state_library;
+  if (config.controller.policy.extension() == ".jsonl") return config.controller.policy;
+  // models/marlo/marlo.urdf -> models/gaits/train_periodic.jsonl
+  return config.controller.urdf.parent_path().parent_path() / "gaits" / "train_periodic.jsonl";
+}
+
+// The post-impact state of the solved periodic gait on flat ground nearest
+// `speed`, placed with its stance (right) foot on the terrain at x = 0.
+plants::MarloPose InitialPose(const plants::RobotDescription& robot, const plants::Terrain& terrain,
+                              const std::filesystem::path& library, double speed, bool planar) {
+  const gait::GaitLibrary gaits = gait::LoadGaitLibrary(library);
+  const gait::GaitRecord* best = nullptr;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const auto& record : gaits.records) {
+    if (record.kind != gait::GaitKind::kPeriodic || record.status != "solved") continue;
+    const double distance = std::abs(record.features.commanded_speed - speed) +
+                            10 * std::abs(record.features.terrain_height);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = &record;
+    }
+  }
+  if (best == nullptr) {
+    throw std::invalid_argument(library.string() +
+                                ": no solved periodic gait for the initial state");
+  }
+  const plants::PlanarRigidModel model(robot);
+  const plants::PlanarVector q = best->q0, dq = best->qdot0;
+  const plants::MotorVector angles = plants::PlanarRigidModel::MotorAngles(q);
+  const plants::MotorVector rates = plants::PlanarRigidModel::MotorAngles(dq);
+  const Eigen::Vector2d hip = model.HipPosition(q);
+  const Eigen::Vector2d hip_velocity = model.HipVelocity(q, dq);
+
+  plants::MarloPose pose;
+  const double foot_y = planar ? 0.0 : -0.1831;
+  // The stance foot sinks 1 mm so it carries the weight from the first tick.
+  const double ground = terrain.Height(0.0, foot_y) + model.foot_radius() - 1e-3;
+  pose.torso_position = Eigen::Vector3d(hip.x(), 0.0, ground + hip.y());
+  pose.torso_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitY()));
+  pose.torso_linear_velocity = Eigen::Vector3d(hip_velocity.x(), 0.0, hip_velocity.y());
+  pose.torso_angular_velocity = Eigen::Vector3d(0.0, dq[0], 0.0);
+  using namespace systems;
+  pose.motor_angle[kRightMotorA] = angles[plants::planar_motor::kStanceA];
+  pose.motor_angle[kRightMotorB] = angles[plants::planar_motor::kStanceB];
+  pose.motor_angle[kLeftMotorA] = angles[plants::planar_motor::kSwingA];
+  pose.motor_angle[kLeftMotorB] = angles[plants::planar_motor::kSwingB];
+  pose.motor_rate[kRightMotorA] = rates[plants::planar_motor::kStanceA];
+  pose.motor_rate[kRightMotorB] = rates[plants::planar_motor::kStanceB];
+  pose.motor_rate[kLeftMotorA] = rates[plants::planar_motor::kSwingA];
+  pose.motor_rate[kLeftMotorB] = rates[plants::planar_motor::kSwingB];
+  return pose;
+}
+
+}  // namespace
+
+std::unique_ptr<systems::Context> WalkingSimulation::CreateInitialContext() const {
+  auto context = diagram->CreateDefaultContext();
+  plant->SetPose(&diagram->GetMutableSubsystemContext(*plant, context.get()), initial_pose);
+  return context;
+}
+
+WalkingSimulation MakeWalkingSimulation(const WalkingSimulationConfig& config) {
+  using namespace systems;
+  if (config.speed_profile.empty()) {
+    throw std::invalid_argument(
+        "WalkingSimulationConfig: speed_profile needs at least one segment");
+  }
+  const plants::RobotDescription robot = plants::LoadRobotDescription(config.controller.urdf);
+  plants::MarloPlantOptions plant_options = config.plant;
+  plant_options.planar = config.controller.planar;
+  auto terrain = std::make_shared<const plants::Terrain>(config.terrain);
+
+  WalkingSimulation sim;
+  DiagramBuilder builder("walking_simulation");
+  auto* plant = builder.AddSystem<plants::MarloPlant>(robot, *terrain, plant_options, "plant");
+  auto* controller = builder.AddSystem(MakeWalkingController(config.controller));
+  auto* operator_source = builder.AddSystem<OperatorCommandSource>(config.speed_profile);
+  std::vector<PushEvent> pushes;
+  for (const Push& push : config.pushes) pushes.push_back({push.start, push.duration, push.force});
+  auto* disturbance = builder.AddSystem<PushDisturbance>("push", pushes);
+  auto* row = builder.AddSystem<WalkingLogVector>(terrain, 0.35);
+  auto* log = builder.AddSystem<VectorLogSink>("log", static_cast<int>(WalkingLogColumns().size()),
+                                               config.log_period, WalkingLogColumns());
+
+  builder.Connect(plant->sensors_output(), controller->GetInputPort("sensors"));
+  builder.Connect(operator_source->get_output_port(0), controller->GetInputPort("command"));
+  builder.Connect(controller->GetOutputPort("motor_torque"), plant->motor_torque_input());
+  builder.Connect(disturbance->force_output(), plant->external_force_input());
+  builder.Connect(plant->ground_truth_output(), row->GetInputPort("ground_truth"));
+  builder.Connect(controller->GetOutputPort("control_state"), row->GetInputPort("control_state"));
+  builder.Connect(controller->GetOutputPort("motor_torque"), row->GetInputPort("motor_torque"));
+  builder.Connect(operator_source->get_output_port(0), row->GetInputPort("command"));
+  builder.Connect(disturbance->force_output(), row->GetInputPort("push"));
+  builder.Connect(row->get_output_port(0), log->get_input_port(0));
+  builder.ExportOutput(plant->ground_truth_output(), "ground_truth");
+  builder.ExportOutput(controller->GetOutputPort("supervisor_status"), "supervisor_status");
+
+  sim.plant = plant;
+  sim.controller = controller;
+  sim.log = log;
+  sim.initial_pose = InitialPose(robot, *terrain, InitialStateLibrary(config),
+                                 config.speed_profile.front().speed, plant_options.planar);
+  sim.diagram = builder.Build();
+  return sim;
+}
+
+}  // namespace marlo::diagrams

@@ -1,0 +1,76 @@
+#pragma once
+// A walking simulation: the MARLO plant (planar or 3D) on a terrain, the
+// walking controller diagram, an operator command source (a speed profile),
+// push disturbances on the torso, and log sinks.
+//
+//   speed profile --> command --+
+//                               v
+//        +-----------> [ WalkingController ] --motor_torque--> [ MarloPlant ] --+--> ground_truth
+//        |                                                       ^    |         |
+//        +-------------------------- sensors --------------------|----+         |
+//                                                                |              |
+//   [ PushDisturbance ] --external_force-------------------------+   log sinks <+
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "diagrams/walking_controller.h"
+#include "plants/simbody/marlo_plant.h"
+#include "plants/simbody/marlo_plant_options.h"
+#include "plants/terrain/terrain.h"
+#include "systems/framework/diagram.h"
+#include "systems/primitives/vector_log_sink.h"
+
+namespace marlo::diagrams {
+
+// The commanded speed is held piecewise constant: `speed` from `start` on.
+struct SpeedSegment {
+  double start = 0;  // s
+  double speed = 0;  // m/s
+};
+
+// A force on the torso's centre of mass: `force` (world frame, N) from
+// `start` for `duration` seconds.
+struct Push {
+  double start = 0;
+  double duration = 0;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+
+struct WalkingSimulationConfig {
+  WalkingControllerConfig controller;
+  plants::MarloPlantOptions plant;
+  plants::Terrain terrain = plants::Terrain::Flat();
+  std::vector<SpeedSegment> speed_profile;  // at least one segment
+  std::vector<Push> pushes;
+  double log_period = 1e-3;  // s
+  // The gait library the initial state is taken from; empty: the
+  // controller's policy when it is a gait library (.jsonl), else the shipped
+  // models/gaits/train_periodic.jsonl next to the URDF's models folder.
+  std::filesystem::path initial_state_library;
+};
+
+// The log's columns after "time" (which the log sink adds first), in order
+// (the renderer reads the first ones by name): base_x, base_y, base_z, base_qw, base_qx, base_qy,
+// base_qz, q_<motor> (6), dq_<motor> (6), tau_<motor> (6, motor side), theta, dtheta, phase, stance
+// (0 right, 1 left), step, v_cmd, v_measured (average speed of the last step), v_hip (forward
+// velocity of the torso), push_x, push_y, push_z, terrain_under_torso.
+std::vector<std::string> WalkingLogColumns();
+
+struct WalkingSimulation {
+  std::unique_ptr<systems::Diagram> diagram;
+  const plants::MarloPlant* plant = nullptr;     // the MarloPlant block
+  const systems::Diagram* controller = nullptr;  // the WalkingController diagram
+  const systems::VectorLogSink* log = nullptr;   // columns: WalkingLogColumns()
+  // Where the run starts: the post-impact state of the periodic gait nearest
+  // the first commanded speed (on flat ground), right leg in stance.
+  plants::MarloPose initial_pose;
+
+  // A context of `diagram` with the plant at `initial_pose`: start from this.
+  std::unique_ptr<systems::Context> CreateInitialContext() const;
+};
+
+WalkingSimulation MakeWalkingSimulation(const WalkingSimulationConfig& config);
+
+}  // namespace marlo::diagrams

@@ -1,0 +1,116 @@
+#include "learning/regressor.h"
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "learning/bilinear_interpolator.h"
+#include "learning/linear_interpolator.h"
+
+namespace marlo::learning {
+namespace {
+
+std::vector<double> ToStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+Eigen::VectorXd FromStd(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+template <class T>
+T Field(const nlohmann::json& json, const std::string& key, const std::string& source) {
+  if (!json.contains(key)) {
+    throw std::invalid_argument(source + ": regressor field '" + key + "' is missing");
+  }
+  try {
+    return json.at(key).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(source + ": regressor field '" + key +
+                                "' has the wrong type: " + e.what());
+  }
+}
+
+}  // namespace
+
+Regressor::Regressor(std::vector<std::string> feature_names, std::vector<std::string> output_names)
+    : feature_names_(std::move(feature_names)), output_names_(std::move(output_names)) {
+  if (feature_names_.empty() || output_names_.empty()) {
+    throw std::invalid_argument("Regressor: needs at least one feature and one output");
+  }
+}
+
+Eigen::VectorXd Regressor::Predict(const Eigen::VectorXd& feature) const {
+  Eigen::VectorXd output(num_outputs());
+  Predict(feature, output);
+  return output;
+}
+
+void Regressor::CheckTrainingData(const Eigen::MatrixXd& features,
+                                  const Eigen::MatrixXd& outputs) const {
+  if (features.cols() != num_features() || outputs.cols() != num_outputs() ||
+      features.rows() != outputs.rows() || features.rows() == 0) {
+    throw std::invalid_argument(kind() + ": training data is " + std::to_string(features.rows()) +
+                                "x" + std::to_string(features.cols()) + " features and " +
+                                std::to_string(outputs.rows()) + "x" +
+                                std::to_string(outputs.cols()) + " outputs; expected n x " +
+                                std::to_string(num_features()) + " and n x " +
+                                std::to_string(num_outputs()) + " with n > 0");
+  }
+  if (!features.allFinite() || !outputs.allFinite()) {
+    throw std::invalid_argument(kind() + ": training data contains NaN or infinity");
+  }
+}
+
+void Regressor::CheckPredictSizes(Eigen::Index feature_size, Eigen::Index output_size) const {
+  if (feature_size != num_features() || output_size != num_outputs()) {
+    throw std::invalid_argument(kind() + ": predict called with " + std::to_string(feature_size) +
+                                " features and room for " + std::to_string(output_size) +
+                                " outputs; the model has " + std::to_string(num_features()) +
+                                " and " + std::to_string(num_outputs()));
+  }
+}
+
+nlohmann::json Regressor::ToJson() const {
+  return {{"kind", kind()},
+          {"features", feature_names_},
+          {"outputs", output_names_},
+          {"feature_min", ToStd(feature_min_)},
+          {"feature_max", ToStd(feature_max_)},
+          {"model", ModelToJson()}};
+}
+
+std::unique_ptr<Regressor> Regressor::FromJson(const nlohmann::json& json,
+                                               const std::string& source) {
+  const auto kind = Field<std::string>(json, "kind", source);
+  const auto features = Field<std::vector<std::string>>(json, "features", source);
+  const auto outputs = Field<std::vector<std::string>>(json, "outputs", source);
+  std::unique_ptr<Regressor> regressor;
+  if (kind == "linear_interpolation") {
+    if (features.size() != 1) {
+      throw std::invalid_argument(source + ": linear_interpolation needs 1 feature, the file has " +
+                                  std::to_string(features.size()));
+    }
+    regressor = std::make_unique<LinearInterpolator>(features[0], outputs);
+  } else if (kind == "bilinear_interpolation") {
+    if (features.size() != 2) {
+      throw std::invalid_argument(source +
+                                  ": bilinear_interpolation needs 2 features, the file has " +
+                                  std::to_string(features.size()));
+    }
+    regressor = std::make_unique<BilinearInterpolator>(features[0], features[1], outputs);
+  } else {
+    throw std::invalid_argument(source + ": unknown regressor kind '" + kind +
+                                "' (known: linear_interpolation, bilinear_interpolation)");
+  }
+  regressor->feature_min_ = FromStd(Field<std::vector<double>>(json, "feature_min", source));
+  regressor->feature_max_ = FromStd(Field<std::vector<double>>(json, "feature_max", source));
+  if (regressor->feature_min_.size() != regressor->num_features() ||
+      regressor->feature_max_.size() != regressor->num_features()) {
+    throw std::invalid_argument(source + ": feature_min/feature_max sizes do not match the " +
+                                std::to_string(regressor->num_features()) + " features");
+  }
+  if (!json.contains("model"))
+    throw std::invalid_argument(source + ": regressor field 'model' is missing");
+  regressor->ModelFromJson(json.at("model"), source);
+  return regressor;
+}
+
+}  // namespace marlo::learning

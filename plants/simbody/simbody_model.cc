@@ -1,0 +1,556 @@
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "plants/simbody/internal/simbody_model.h"
+
+#include "plants/model/forward_kinematics.h"
+#include "plants/simbody/internal/linear_mobility_constraint.h"
+
+namespace marlo::plants {
+
+void MultibodyOptions::Validate() const {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("MultibodyOptions: " + what);
+  };
+  require(std::isfinite(gravity) && gravity >= 0,
+          "gravity must be finite and >= 0 m/s^2, found " + std::to_string(gravity));
+  require(
+      std::isfinite(joint_limit_stiffness) && joint_limit_stiffness > 0,
+      "joint_limit_stiffness must be > 0 N m/rad, found " + std::to_string(joint_limit_stiffness));
+  require(std::isfinite(joint_limit_dissipation) && joint_limit_dissipation >= 0,
+          "joint_limit_dissipation must be >= 0 s/rad, found " +
+              std::to_string(joint_limit_dissipation));
+}
+
+}  // namespace marlo::plants
+
+namespace marlo::plants::simbody_internal {
+namespace {
+
+using SimTK::Inertia;
+using SimTK::MassProperties;
+using SimTK::MobilizedBody;
+using SimTK::Rotation;
+using SimTK::Transform;
+using SimTK::UnitVec3;
+using SimTK::Vec3;
+
+std::string Where(const RobotDescription& robot) {
+  return "robot '" + robot.name + "' (" + robot.source_file + ")";
+}
+
+SimTK::Mat33 ToMat33(const Eigen::Matrix3d& m) {
+  SimTK::Mat33 out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = m(r, c);
+  return out;
+}
+
+// Mass properties of one Simbody body accumulated from the links merged into
+// it, all in the body frame: mass, first moment and the inertia about the
+// body origin (Simbody's MassProperties convention).
+struct MassAccumulator {
+  double mass = 0;
+  Vec3 first_moment{0};
+  SimTK::Mat33 inertia_about_origin{0};
+
+  void Add(const Inertial& inertial, const Transform& X_BL) {
+    if (inertial.mass <= 0) return;
+    const Vec3 com_B = X_BL * ToVec3(inertial.com);
+    const SimTK::Mat33 R = X_BL.R().asMat33();
+    const SimTK::Mat33 I_com_B = R * ToMat33(inertial.inertia_about_com) * ~R;
+    // Parallel axis: I_o = I_c + m (|c|^2 1 - c c^T).
+    const SimTK::Mat33 shift =
+        inertial.mass * (SimTK::Mat33(1) * (~com_B * com_B) - com_B * ~com_B);
+    inertia_about_origin += I_com_B + shift;
+    mass += inertial.mass;
+    first_moment += inertial.mass * com_B;
+  }
+
+  // Takes out a part (mass m at point p, inertia I_p about p, body frame)
+  // that is represented by another body moving the same way.
+  void Remove(double m, const Vec3& p, const SimTK::Mat33& I_p) {
+    const SimTK::Mat33 shift = m * (SimTK::Mat33(1) * (~p * p) - p * ~p);
+    inertia_about_origin -= I_p + shift;
+    mass -= m;
+    first_moment -= m * p;
+  }
+
+  // Positive mass and a central inertia whose principal moments are positive
+  // and obey the triangle inequality.
+  bool IsPhysical() const {
+    if (!(mass > 0)) return false;
+    const Vec3 c = first_moment / mass;
+    const SimTK::Mat33 I = inertia_about_origin - mass * (SimTK::Mat33(1) * (~c * c) - c * ~c);
+    Eigen::Matrix3d central;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) central(r, k) = (I(r, k) + I(k, r)) / 2;
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(central).eigenvalues();
+    return p.minCoeff() > 0 && p[0] + p[1] >= p[2] && p[1] + p[2] >= p[0] && p[0] + p[2] >= p[1];
+  }
+
+  MassProperties ToMassProperties() const {
+    if (mass <= 0) return MassProperties(0, Vec3(0), Inertia(0));
+    const SimTK::Mat33 sym = (inertia_about_origin + ~inertia_about_origin) / 2;
+    return MassProperties(mass, first_moment / mass, Inertia(SimTK::SymMat33(sym)));
+  }
+};
+
+bool IsMobileType(Joint::Type type) { return type != Joint::Type::kFixed; }
+
+// Simbody rejects a massless body with inertia, so a rotor gets this much of
+// its housing's mass, taken out of the housing at the rotor axis: moving mass
+// from the housing to a point of the rotor's axis, which the housing carries
+// along, changes neither the kinetic nor the potential energy.
+constexpr double kRotorMass = 1e-3;  // kg
+
+// A rotor of axial inertia J as a disk (transverse J/2), in its own frame
+// whose z is the spin axis.
+SimTK::Mat33 RotorInertia(double J) {
+  SimTK::Mat33 I(0);
+  I(0, 0) = I(1, 1) = J / 2;
+  I(2, 2) = J;
+  return I;
+}
+
+// The two hinge joints from `link` up to (not including) `ancestor_link`'s
+// body, child first; empty if the chain is not exactly two mobile hinges.
+std::vector<const Joint*> HingeChain(const RobotDescription& robot, std::string link, int depth) {
+  std::vector<const Joint*> chain;
+  for (int i = 0; i < depth; ++i) {
+    const auto index = robot.parent_joint_index(link);
+    if (!index) return {};
+    const Joint& j = robot.joints[*index];
+    if (j.type != Joint::Type::kRevolute && j.type != Joint::Type::kContinuous) return {};
+    chain.push_back(&j);
+    link = j.parent;
+  }
+  return chain;
+}
+
+// A parallelogram loop as two linear equations on its four hinge angles:
+// link1 hangs on hinge c from link a (hinge a), link2 on hinge d from link b
+// (hinge b), a and b from one parent. Closed as a parallelogram, link1 stays
+// parallel to b and link2 to a: s_a q_a + s_c q_c = s_b q_b and
+// s_b q_b + s_d q_d = s_a q_a, with s the sign of each axis along a's.
+void AddParallelogramEquations(const RobotDescription& robot, const LoopClosure& loop,
+                               const SimbodyModel& model,
+                               std::vector<SimTK::MobilizedBodyIndex>* mobilizers,
+                               std::vector<LinearMobilityEquation>* equations) {
+  const std::string where = Where(robot) + ": loop '" + loop.name + "'";
+  const std::vector<const Joint*> chain1 = HingeChain(robot, loop.link1, 2);
+  const std::vector<const Joint*> chain2 = HingeChain(robot, loop.link2, 2);
+  if (chain1.size() != 2 || chain2.size() != 2 || chain1[1]->parent != chain2[1]->parent)
+    throw std::invalid_argument(where +
+                                " is not a parallelogram of four hinges below one link "
+                                "(LoopClosureModel::kParallelogramCouplers); use kPointInPlane");
+  const Joint& c = *chain1[0];
+  const Joint& a = *chain1[1];
+  const Joint& d = *chain2[0];
+  const Joint& b = *chain2[1];
+  // Axis signs, compared in the common parent's frame at the zero pose.
+  const std::vector<Eigen::Isometry3d> zero = LinkPosesInRoot(robot, {});
+  auto axis_in_root = [&](const Joint& j) -> Eigen::Vector3d {
+    return zero[robot.link_index(j.parent)].linear() * j.origin.linear() * j.axis;
+  };
+  const Eigen::Vector3d ref = axis_in_root(a);
+  double s[4];
+  const Joint* joints[4] = {&a, &b, &c, &d};
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d ax = axis_in_root(*joints[i]);
+    if (ax.cross(ref).norm() > 1e-9)
+      throw std::invalid_argument(where + ": joint '" + joints[i]->name + "' is not parallel to '" +
+                                  a.name + "', so the loop is not a planar parallelogram");
+    s[i] = ax.dot(ref) > 0 ? 1.0 : -1.0;
+  }
+  // Check the claim numerically: with these relations the loop must close.
+  const double trials[3][2] = {{0.3, -0.4}, {-0.7, 0.9}, {1.1, 0.2}};
+  for (const auto& t : trials) {
+    const double qa = t[0], qb = t[1];
+    const double qc = s[2] * (s[1] * qb - s[0] * qa);
+    const double qd = s[3] * (s[0] * qa - s[1] * qb);
+    const JointAngles angles = {{a.name, qa}, {b.name, qb}, {c.name, qc}, {d.name, qd}};
+    const Eigen::Vector3d gap = LoopClosureGap(robot, LinkPosesInRoot(robot, angles), loop);
+    if (gap.norm() > 1e-9)
+      throw std::invalid_argument(where + " does not close as a parallelogram (gap " +
+                                  std::to_string(gap.norm()) +
+                                  " m at a test pose); use LoopClosureModel::kPointInPlane");
+  }
+  const int base = static_cast<int>(mobilizers->size());
+  for (const Joint* j : joints) {
+    const auto it = model.joints.find(j->name);
+    if (it == model.joints.end() || it->second.locked)
+      throw std::invalid_argument(where + ": joint '" + j->name + "' is locked");
+    mobilizers->push_back(it->second.body);
+  }
+  // Indices base + 0..3 are a, b, c, d.
+  equations->push_back({{base + 2, base + 0, base + 1}, {s[2], s[0], -s[1]}});
+  equations->push_back({{base + 3, base + 1, base + 0}, {s[3], s[1], -s[0]}});
+}
+
+}  // namespace
+
+SimTK::Transform ToTransform(const Eigen::Isometry3d& pose) {
+  SimTK::Mat33 R = ToMat33(pose.rotation());
+  return Transform(Rotation(R), ToVec3(pose.translation()));
+}
+
+Eigen::Isometry3d ToIsometry(const SimTK::Transform& X) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) pose.linear()(r, c) = X.R().asMat33()(r, c);
+  pose.translation() = ToEigen(X.p());
+  return pose;
+}
+
+std::unique_ptr<SimbodyModel> BuildSimbodyModel(const RobotDescription& robot,
+                                                const MultibodyOptions& options) {
+  options.Validate();
+  if (robot.links.empty()) throw std::invalid_argument(Where(robot) + " has no links");
+  std::set<std::string> locked;
+  for (const std::string& name : options.locked_joints) {
+    bool found = false;
+    for (const Joint& j : robot.joints) found = found || j.name == name;
+    if (!found)
+      throw std::invalid_argument("MultibodyOptions::locked_joints names joint '" + name +
+                                  "', which " + Where(robot) + " does not have");
+    locked.insert(name);
+  }
+
+  auto model = std::make_unique<SimbodyModel>();
+  model->applied = SimTK::Force::DiscreteForces(model->forces, model->matter);
+  model->total_mass = robot.total_mass();
+
+  // Pass 1: which body each link belongs to (fixed and locked joints merge the
+  // child into its parent's body) and the link's pose in that body.
+  struct Group {
+    std::string owner_link;  // the link whose frame is the body frame
+    Transform X_BL;
+  };
+  std::map<std::string, Group> group_of;
+  group_of[robot.root_link] = {robot.root_link, Transform()};
+  for (const Joint& joint : robot.joints) {
+    const auto parent = group_of.find(joint.parent);
+    if (parent == group_of.end())
+      throw std::invalid_argument(Where(robot) + ": joint '" + joint.name + "' has parent '" +
+                                  joint.parent +
+                                  "' listed after it (joints must be in tree order)");
+    const bool merged = !IsMobileType(joint.type) || locked.count(joint.name) > 0;
+    if (merged) {
+      group_of[joint.child] = {parent->second.owner_link,
+                               parent->second.X_BL * ToTransform(joint.origin)};
+    } else {
+      group_of[joint.child] = {joint.child, Transform()};
+    }
+  }
+  std::map<std::string, MassAccumulator> mass_of;
+  for (const Link& link : robot.links) {
+    const auto g = group_of.find(link.name);
+    if (g == group_of.end())
+      throw std::invalid_argument(Where(robot) + ": link '" + link.name +
+                                  "' is not connected to the root '" + robot.root_link + "'");
+    mass_of[g->second.owner_link].Add(link.inertial, g->second.X_BL);
+  }
+
+  // A rotor's mass and inertia are part of its housing link (the URDF's hip
+  // includes its motors); carve them out so the rotor body can carry them and
+  // spin with N qdot about its axis.
+  auto rotor_frame_in_housing = [&](const Joint& joint) {
+    const Group& parent_group = group_of[joint.parent];
+    return parent_group.X_BL * ToTransform(joint.origin) *
+           Transform(Rotation(UnitVec3(ToVec3(joint.axis)), SimTK::ZAxis));
+  };
+  auto has_rotor = [&](const Actuator& actuator) {
+    if (!options.rotor_inertia || actuator.rotor_inertia <= 0) return false;
+    const Joint& joint = robot.joint(actuator.joint);
+    if (locked.count(joint.name)) return false;  // a locked joint's rotor does not spin
+    if (joint.type != Joint::Type::kRevolute && joint.type != Joint::Type::kContinuous)
+      throw std::invalid_argument(Where(robot) + ": actuator '" + actuator.name +
+                                  "' has a rotor inertia but drives joint '" + joint.name +
+                                  "', which is not revolute");
+    return true;
+  };
+  for (const Actuator& actuator : robot.actuators) {
+    if (!has_rotor(actuator)) continue;
+    const Joint& joint = robot.joint(actuator.joint);
+    const std::string& housing = group_of[joint.parent].owner_link;
+    if (housing == robot.root_link && options.root == RootMobility::kWelded) continue;
+    const Transform X_HR = rotor_frame_in_housing(joint);
+    const SimTK::Mat33 R = X_HR.R().asMat33();
+    MassAccumulator& acc = mass_of[housing];
+    acc.Remove(kRotorMass, X_HR.p(), R * RotorInertia(actuator.rotor_inertia) * ~R);
+    const bool valid = acc.IsPhysical();
+    if (!valid)
+      throw std::invalid_argument(Where(robot) + ": the rotor of actuator '" + actuator.name +
+                                  "' (inertia " + std::to_string(actuator.rotor_inertia) +
+                                  " kg m^2) is larger than its housing link '" + housing +
+                                  "' can contain");
+  }
+
+  SimTK::SimbodyMatterSubsystem& matter = model->matter;
+  std::map<std::string, SimTK::MobilizedBodyIndex> body_of_owner;
+
+  // The root.
+  {
+    const MassProperties mp = mass_of[robot.root_link].ToMassProperties();
+    switch (options.root) {
+      case RootMobility::kWelded:
+        // A welded root is part of the ground: it cannot move, so its mass
+        // plays no role in the dynamics.
+        body_of_owner[robot.root_link] = SimTK::GroundIndex;
+        break;
+      case RootMobility::kFloating: {
+        if (mp.getMass() <= 0)
+          throw std::invalid_argument(Where(robot) + ": a floating root link '" + robot.root_link +
+                                      "' needs a mass > 0");
+        MobilizedBody::Free root(matter.Ground(), Transform(), SimTK::Body::Rigid(mp), Transform());
+        body_of_owner[robot.root_link] = root.getMobilizedBodyIndex();
+        model->joints["root"] = {root.getMobilizedBodyIndex(), false};
+        break;
+      }
+      case RootMobility::kSagittalPlanar: {
+        if (mp.getMass() <= 0)
+          throw std::invalid_argument(Where(robot) + ": a planar root link '" + robot.root_link +
+                                      "' needs a mass > 0");
+        // Simbody's Planar mobilizer turns about its F frame's z and slides in
+        // its x-y plane: tilt F so that z is world +y (pitch) and x-y is the
+        // world x-z plane. The same rotation on the body side makes the root
+        // frame coincide with the world at q = 0.
+        // Exact entries (not a rotation by -pi/2, whose cosine is 6e-17):
+        // the lateral position and roll/yaw must stay exactly zero.
+        const Rotation R_sagittal(SimTK::Mat33(1, 0, 0,  //
+                                               0, 0, 1,  //
+                                               0, -1, 0),
+                                  true);
+        MobilizedBody::Planar root(matter.Ground(), Transform(R_sagittal), SimTK::Body::Rigid(mp),
+                                   Transform(R_sagittal));
+        body_of_owner[robot.root_link] = root.getMobilizedBodyIndex();
+        model->joints["root"] = {root.getMobilizedBodyIndex(), false};
+        break;
+      }
+    }
+    model->root = body_of_owner[robot.root_link];
+  }
+
+  // Pass 2: one mobilizer per mobile joint.
+  std::map<std::string, Transform> joint_frame_in_parent_body;  // X_PJ with z/x along the axis
+  for (const Joint& joint : robot.joints) {
+    const Group& parent_group = group_of[joint.parent];
+    const SimTK::MobilizedBodyIndex parent_body = body_of_owner.at(parent_group.owner_link);
+    if (!IsMobileType(joint.type)) continue;
+    if (locked.count(joint.name)) {
+      model->joints[joint.name] = {parent_body, true};
+      continue;
+    }
+    const MassProperties mp = mass_of[joint.child].ToMassProperties();
+    const Transform X_PJ = parent_group.X_BL * ToTransform(joint.origin);
+    const UnitVec3 axis(ToVec3(joint.axis));
+    MobilizedBody& parent = matter.updMobilizedBody(parent_body);
+    const SimTK::Body::Rigid body(mp);
+    SimTK::MobilizedBodyIndex index;
+    switch (joint.type) {
+      case Joint::Type::kRevolute:
+      case Joint::Type::kContinuous: {
+        // Pin turns about its frames' z: align z with the URDF axis on both
+        // sides, so the child frame is the joint frame at zero angle.
+        const Rotation R_axis(axis, SimTK::ZAxis);
+        MobilizedBody::Pin pin(parent, X_PJ * Transform(R_axis), body, Transform(R_axis));
+        index = pin.getMobilizedBodyIndex();
+        joint_frame_in_parent_body[joint.name] = X_PJ * Transform(R_axis);
+        break;
+      }
+      case Joint::Type::kPrismatic: {
+        const Rotation R_axis(axis, SimTK::XAxis);  // Slider moves along x
+        MobilizedBody::Slider slider(parent, X_PJ * Transform(R_axis), body, Transform(R_axis));
+        index = slider.getMobilizedBodyIndex();
+        break;
+      }
+      case Joint::Type::kFloating: {
+        MobilizedBody::Free free(parent, X_PJ, body, Transform());
+        index = free.getMobilizedBodyIndex();
+        break;
+      }
+      case Joint::Type::kPlanar: {
+        const Rotation R_axis(axis, SimTK::ZAxis);  // the URDF axis is the plane normal
+        MobilizedBody::Planar planar(parent, X_PJ * Transform(R_axis), body, Transform(R_axis));
+        index = planar.getMobilizedBodyIndex();
+        break;
+      }
+      case Joint::Type::kFixed:
+        break;
+    }
+    if (mp.getMass() <= 0)
+      throw std::invalid_argument(Where(robot) + ": link '" + joint.child + "' moves on joint '" +
+                                  joint.name +
+                                  "' but has no mass (with its fixed children): a massless "
+                                  "moving body makes the mass matrix singular");
+    body_of_owner[joint.child] = index;
+    model->joints[joint.name] = {index, false};
+    model->mobile_joint_names.push_back(joint.name);
+
+    const bool limited =
+        (joint.type == Joint::Type::kRevolute || joint.type == Joint::Type::kPrismatic) &&
+        joint.lower < joint.upper;
+    if (options.joint_limits && limited) {
+      SimTK::Force::MobilityLinearStop(model->forces, matter.updMobilizedBody(index),
+                                       SimTK::MobilizerQIndex(0), options.joint_limit_stiffness,
+                                       options.joint_limit_dissipation, joint.lower, joint.upper);
+    }
+    if (joint.damping > 0 &&
+        (joint.type == Joint::Type::kRevolute || joint.type == Joint::Type::kContinuous ||
+         joint.type == Joint::Type::kPrismatic)) {
+      SimTK::Force::MobilityLinearDamper(model->forces, matter.updMobilizedBody(index),
+                                         SimTK::MobilizerUIndex(0), joint.damping);
+    }
+  }
+
+  for (const Link& link : robot.links) {
+    const Group& g = group_of[link.name];
+    model->links[link.name] = {body_of_owner.at(g.owner_link), g.X_BL};
+  }
+
+  // Rotors.
+  std::vector<SimTK::MobilizedBodyIndex> gear_mobilizers;
+  std::vector<LinearMobilityEquation> gear_equations;
+  {
+    for (const Actuator& actuator : robot.actuators) {
+      if (!has_rotor(actuator)) continue;
+      const Joint& joint = robot.joint(actuator.joint);
+      const double J = actuator.rotor_inertia;
+      const SimTK::Body::Rigid rotor_body(
+          MassProperties(kRotorMass, Vec3(0), Inertia(SimTK::SymMat33(RotorInertia(J)))));
+      const SimTK::MobilizedBodyIndex housing = body_of_owner.at(group_of[joint.parent].owner_link);
+      MobilizedBody::Pin rotor(matter.updMobilizedBody(housing),
+                               joint_frame_in_parent_body.at(joint.name), rotor_body, Transform());
+      gear_mobilizers.push_back(rotor.getMobilizedBodyIndex());
+      gear_mobilizers.push_back(model->joints.at(joint.name).body);
+      const int k = static_cast<int>(gear_mobilizers.size());
+      gear_equations.push_back({{k - 2, k - 1}, {1.0, -actuator.gear_ratio}});
+      model->rotors.push_back({actuator.name, rotor.getMobilizedBodyIndex()});
+    }
+    // u_rotor - N u_joint = 0 for every rotor, in one constraint object: only
+    // a rotor's speed matters (it is round), so no rotor angle is projected.
+    if (!gear_equations.empty()) {
+      SimTK::Constraint::Custom(new LinearMobilityConstraint(
+          matter, LinearMobilityConstraint::Level::kVelocity, gear_mobilizers, gear_equations));
+    }
+  }
+
+  // Loop closures.
+  std::vector<SimTK::MobilizedBodyIndex> coupler_mobilizers;
+  std::vector<LinearMobilityEquation> coupler_equations;
+  for (const LoopClosure& loop : robot.loops) {
+    const auto l1 = model->links.find(loop.link1);
+    const auto l2 = model->links.find(loop.link2);
+    if (l1 == model->links.end() || l2 == model->links.end())
+      throw std::invalid_argument(Where(robot) + ": loop '" + loop.name + "' names link '" +
+                                  (l1 == model->links.end() ? loop.link1 : loop.link2) +
+                                  "', which does not exist");
+    if (l1->second.body == l2->second.body)
+      throw std::invalid_argument(Where(robot) + ": loop '" + loop.name +
+                                  "' joins two links of the same rigid body");
+    MobilizedBody& body1 = matter.updMobilizedBody(l1->second.body);
+    MobilizedBody& body2 = matter.updMobilizedBody(l2->second.body);
+    const Vec3 p1 = l1->second.X_BL * ToVec3(loop.point1);
+    const Vec3 p2 = l2->second.X_BL * ToVec3(loop.point2);
+    model->loop_points.push_back({l1->second.body, p1, l2->second.body, p2});
+    if (options.loops == LoopClosureModel::kParallelogramCouplers) {
+      AddParallelogramEquations(robot, loop, *model, &coupler_mobilizers, &coupler_equations);
+      model->loop_equations += 2;
+    } else if (options.loops == LoopClosureModel::kBall) {
+      SimTK::Constraint::Ball ball(body1, p1, body2, p2);
+      model->loop_constraints.push_back(ball.getConstraintIndex());
+      model->loop_equations += 3;
+    } else {
+      // The point of link2 stays on the line through link1's point along the
+      // hinge axis: two planes containing that line.
+      const UnitVec3 axis(l1->second.X_BL.R() * ToVec3(loop.axis));
+      const UnitVec3 n1 = axis.perp();
+      const UnitVec3 n2(SimTK::cross(axis, n1));
+      for (const UnitVec3& n : {n1, n2}) {
+        SimTK::Constraint::PointInPlane pip(body1, n, SimTK::dot(n, p1), body2, p2);
+        model->loop_constraints.push_back(pip.getConstraintIndex());
+        model->loop_equations += 1;
+      }
+    }
+  }
+
+  if (!coupler_equations.empty()) {
+    // The relations are linear in q and each coordinate's qdot is its u, so
+    // enforcing them on u keeps them on q (every integrator's update of q is
+    // linear in the u it takes), and Simbody then skips both the position
+    // projection and its generic q-to-u force conversion, half of the
+    // plant's cost with the position-level form. What remains is roundoff
+    // and the velocity-projection tolerance per step, measured in
+    // bench/plants (Loop10s) and tested in tests/plants/simbody.
+    SimTK::Constraint::Custom couplers(new LinearMobilityConstraint(
+        matter, LinearMobilityConstraint::Level::kVelocity, coupler_mobilizers, coupler_equations));
+    model->loop_constraints.push_back(couplers.getConstraintIndex());
+  }
+
+  for (const ContactSphere& contact : robot.contacts) {
+    const LinkBody& lb = model->links.at(contact.link);
+    model->contacts.push_back(
+        {contact.name, lb.body, lb.X_BL * ToVec3(contact.center), contact.radius});
+  }
+
+  SimTK::Force::Gravity(model->forces, matter, -SimTK::ZAxis, options.gravity);
+  return model;
+}
+
+SimTK::QIndex JointQIndex(const SimbodyModel& model, const SimTK::State& state,
+                          const std::string& joint) {
+  const auto it = model.joints.find(joint);
+  if (it == model.joints.end() || it->second.locked || joint == "root")
+    throw std::out_of_range("no mobile joint named '" + joint + "'");
+  return model.matter.getMobilizedBody(it->second.body).getFirstQIndex(state);
+}
+
+SimTK::UIndex JointUIndex(const SimbodyModel& model, const SimTK::State& state,
+                          const std::string& joint) {
+  const auto it = model.joints.find(joint);
+  if (it == model.joints.end() || it->second.locked || joint == "root")
+    throw std::out_of_range("no mobile joint named '" + joint + "'");
+  return model.matter.getMobilizedBody(it->second.body).getFirstUIndex(state);
+}
+
+void SetRootTransform(const SimbodyModel& model, SimTK::State& state,
+                      const SimTK::Transform& X_GB) {
+  if (model.root == SimTK::GroundIndex)
+    throw std::logic_error("SetRootTransform: the root is welded to the world");
+  const SimTK::MobilizedBody& root = model.matter.getMobilizedBody(model.root);
+  // X_GB = X_GF X_FM X_MB, so the mobilizer's own transform is
+  // X_FM = X_FG X_GB X_BM.
+  const SimTK::Transform X_FM =
+      ~root.getDefaultInboardFrame() * X_GB * root.getDefaultOutboardFrame();
+  root.setQToFitTransform(state, X_FM);
+}
+
+void SetRootVelocity(const SimbodyModel& model, SimTK::State& state, const SimTK::Vec3& angular,
+                     const SimTK::Vec3& linear) {
+  if (model.root == SimTK::GroundIndex)
+    throw std::logic_error("SetRootVelocity: the root is welded to the world");
+  const SimTK::MobilizedBody& root = model.matter.getMobilizedBody(model.root);
+  // The mobilizer wants both in its inboard frame F (which the planar root
+  // tilts); its M origin is the body origin.
+  const SimTK::Rotation R_GF = root.getDefaultInboardFrame().R();
+  root.setUToFitAngularVelocity(state, ~R_GF * angular);
+  root.setUToFitLinearVelocity(state, ~R_GF * linear);
+}
+
+double LoopConstraintError(const SimbodyModel& model, const SimTK::State& state) {
+  model.system.realize(state, SimTK::Stage::Position);
+  double worst = 0;
+  for (const LoopPoints& loop : model.loop_points) {
+    const Vec3 p1 =
+        model.matter.getMobilizedBody(loop.body1).findStationLocationInGround(state, loop.point1);
+    const Vec3 p2 =
+        model.matter.getMobilizedBody(loop.body2).findStationLocationInGround(state, loop.point2);
+    worst = std::max(worst, (p2 - p1).norm());
+  }
+  return worst;
+}
+
+}  // namespace marlo::plants::simbody_internal

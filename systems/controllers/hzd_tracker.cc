@@ -1,0 +1,147 @@
+#include "systems/controllers/hzd_tracker.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <stdexcept>
+
+#include "gait/bezier.h"
+
+namespace marlo::systems {
+namespace {
+
+constexpr std::array<const char*, 5> kJointNames = {"theta", "qLA_st", "qLA_sw", "qKA_st",
+                                                    "qKA_sw"};
+
+}  // namespace
+
+HzdTracker::HzdTracker(std::shared_ptr<const plants::PlanarRigidModel> model,
+                       const HzdTrackerConfig& config, std::string name)
+    : LeafSystem(std::move(name)), model_(std::move(model)), config_(config) {
+  if (!model_) throw std::invalid_argument("HzdTracker '" + get_name() + "': null rigid model");
+  if (!(config.step_duration > 0) || !(config.leg_torque_limit > 0) ||
+      !(config.hip_torque_limit > 0) || !(config.leg_gear_ratio > 0) ||
+      !(config.hip_gear_ratio > 0)) {
+    throw std::invalid_argument("HzdTracker '" + get_name() +
+                                "': step duration, torque limits and gear ratios must be positive");
+  }
+  if (config.free_joint < 0 || config.free_joint > 4) {
+    throw std::invalid_argument("HzdTracker '" + get_name() +
+                                "': free_joint must be in 0..4, got " +
+                                std::to_string(config.free_joint));
+  }
+  std::vector<std::string> error_names;
+  for (int j = 0, k = 0; j < 5; ++j) {
+    if (j == config.free_joint) continue;
+    enforced_[k++] = j;
+    error_names.push_back(std::string("y_") + kJointNames[j]);
+  }
+  DeclareAbstractInputPort<ControlState>("control_state");
+  DeclareAbstractInputPort<TrackerCommand>("tracker_command");
+  std::vector<std::string> motor_names(kMotorNames.begin(), kMotorNames.end());
+  DeclareVectorOutputPort("motor_torque", kNumMotors, &HzdTracker::CalcTorque,
+                          DirectFeedthrough::All(), motor_names);
+  DeclareVectorOutputPort("tracking_error", 4, &HzdTracker::CalcError, DirectFeedthrough::All(),
+                          error_names);
+}
+
+void HzdTracker::Compute(const ControlState& state, const TrackerCommand& command,
+                         Eigen::Matrix<double, 6, 1>* torque, Eigen::Vector4d* error) const {
+  torque->setZero();
+  error->setZero();
+  if (!state.valid || command.mode == ControllerMode::kZero) return;
+  const double leg_limit = config_.leg_torque_limit, hip_limit = config_.hip_torque_limit;
+  if (command.mode == ControllerMode::kDamping) {
+    for (int m = 0; m < kNumMotors; ++m) {
+      const bool hip = m == kRightHip || m == kLeftHip;
+      (*torque)[m] = std::clamp(-config_.damping * state.motor_velocity[m],
+                                hip ? -hip_limit : -leg_limit, hip ? hip_limit : leg_limit);
+    }
+    return;
+  }
+
+  gait::BezierGait gait;
+  gait.alpha = command.alpha;
+  gait.step_duration = config_.step_duration;
+  gait::JointSample desired = gait.Evaluate(state.time_in_step);
+  if (config_.foot_placement_gain != 0) {
+    const Eigen::Vector2d nominal_hip_velocity = model_->HipVelocity(desired.q, desired.qdot);
+    const double s = std::clamp(state.time_in_step / config_.step_duration, 0.0, 1.0);
+    const gait::BezierCoefficients basis = gait::BernsteinBasis(s);
+    const double offset =
+        std::clamp(-config_.foot_placement_gain * (state.hip_velocity - nominal_hip_velocity.x()),
+                   -config_.foot_placement_max_offset, config_.foot_placement_max_offset);
+    desired.q[gait::kSwingLegAngle] += offset * (basis[4] + basis[5]);
+  }
+  Eigen::Vector4d y, dy, ddq_desired;
+  for (int k = 0; k < 4; ++k) {
+    const int j = enforced_[k];
+    y[k] = state.q[j] - desired.q[j];
+    dy[k] = state.dq[j] - desired.qdot[j];
+    ddq_desired[k] = desired.qddot[j];
+  }
+  *error = y;
+
+  const plants::PlanarVector q = state.q, dq = state.dq;
+  const plants::SingleSupportDynamics dynamics = model_->SingleSupport(q, dq);
+  const plants::PlanarInputMatrix& B = model_->InputMatrix();
+  plants::MotorVector u;
+  if (config_.law == HzdTrackerConfig::Law::kInputOutputLinearization) {
+    // M ddq + bias = B u with ddq[enforced] = v: unknowns ddq[free] and u.
+    const Eigen::Vector4d v = ddq_desired - config_.kp * y - config_.kd * dy;
+    Eigen::Matrix<double, 5, 5> A;
+    A.col(0) = -dynamics.mass.col(config_.free_joint);
+    A.rightCols<4>() = B;
+    plants::PlanarVector rhs = dynamics.bias;
+    for (int k = 0; k < 4; ++k) rhs += dynamics.mass.col(enforced_[k]) * v[k];
+    const plants::PlanarVector x = A.partialPivLu().solve(rhs);
+    u = x.tail<4>();
+  } else {
+    // PD on the leg coordinates plus gravity feedforward; a torso-pitch
+    // error is corrected through the stance leg angle (the hip pushes the
+    // torso back the opposite way).
+    plants::PlanarVector error5 = plants::PlanarVector::Zero(),
+                         rate5 = plants::PlanarVector::Zero();
+    for (int k = 0; k < 4; ++k) {
+      error5[enforced_[k]] = y[k];
+      rate5[enforced_[k]] = dy[k];
+    }
+    Eigen::Vector4d generalized = -config_.pd_kp * error5.tail<4>() -
+                                  config_.pd_kd * rate5.tail<4>() + dynamics.gravity.tail<4>();
+    generalized[0] += config_.pd_kp * error5[0] + config_.pd_kd * rate5[0];
+    u = B.bottomRows<4>().partialPivLu().solve(generalized);
+  }
+  if (!u.allFinite()) u.setZero();
+
+  const bool right_stance = state.stance_leg == kRightLeg;
+  (*torque)[right_stance ? kRightMotorA : kLeftMotorA] = u[plants::planar_motor::kStanceA];
+  (*torque)[right_stance ? kRightMotorB : kLeftMotorB] = u[plants::planar_motor::kStanceB];
+  (*torque)[right_stance ? kLeftMotorA : kRightMotorA] = u[plants::planar_motor::kSwingA];
+  (*torque)[right_stance ? kLeftMotorB : kRightMotorB] = u[plants::planar_motor::kSwingB];
+  for (int hip : {kRightHip, kLeftHip}) {
+    (*torque)[hip] =
+        (-config_.hip_kp * state.motor_position[hip] - config_.hip_kd * state.motor_velocity[hip]) /
+        config_.hip_gear_ratio;
+  }
+  for (int m = 0; m < kNumMotors; ++m) {
+    const double limit = (m == kRightHip || m == kLeftHip) ? hip_limit : leg_limit;
+    (*torque)[m] = std::clamp((*torque)[m], -limit, limit);
+  }
+}
+
+void HzdTracker::CalcTorque(const Context& context, Eigen::VectorXd* torque) const {
+  Eigen::Matrix<double, 6, 1> tau;
+  Eigen::Vector4d error;
+  Compute(get_input_port(0).Eval<ControlState>(context),
+          get_input_port(1).Eval<TrackerCommand>(context), &tau, &error);
+  *torque = tau;
+}
+
+void HzdTracker::CalcError(const Context& context, Eigen::VectorXd* error) const {
+  Eigen::Matrix<double, 6, 1> tau;
+  Eigen::Vector4d e;
+  Compute(get_input_port(0).Eval<ControlState>(context),
+          get_input_port(1).Eval<TrackerCommand>(context), &tau, &e);
+  *error = e;
+}
+
+}  // namespace marlo::systems

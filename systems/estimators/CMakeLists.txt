@@ -1,0 +1,3 @@
+marlo_add_library(marlo_estimators
+  SOURCES state_estimator.cc terrain_estimator.cc
+  PUBLIC_DEPS marlo_systems)

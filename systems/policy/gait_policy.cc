@@ -1,0 +1,173 @@
+#include "systems/policy/gait_policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gait/bezier.h"
+#include "gait/gait_library.h"
+#include "learning/bilinear_interpolator.h"
+#include "learning/interpolation_knots.h"
+#include "learning/linear_interpolator.h"
+#include "systems/framework/atomic_file.h"
+
+namespace marlo::systems {
+namespace {
+
+std::vector<std::string> AlphaNameList() {
+  const auto names = gait::AlphaNames();
+  return {names.begin(), names.end()};
+}
+
+}  // namespace
+
+std::shared_ptr<const learning::Regressor> InterpolateGaitLibrary(
+    const std::filesystem::path& library) {
+  const gait::GaitLibrary gaits = gait::LoadGaitLibrary(library);
+  std::vector<const gait::GaitRecord*> periodic;
+  std::vector<double> heights;
+  for (const auto& record : gaits.records) {
+    if (record.kind == gait::GaitKind::kPeriodic && record.status == "solved") {
+      periodic.push_back(&record);
+      heights.push_back(record.features.terrain_height);
+    }
+  }
+  if (periodic.empty()) {
+    throw std::invalid_argument(library.string() + ": no solved periodic gaits to interpolate");
+  }
+  const bool bilinear = learning::DistinctKnots(heights, 1e-6).size() > 1;
+  const Eigen::Index n = static_cast<Eigen::Index>(periodic.size());
+  Eigen::MatrixXd features(n, bilinear ? 2 : 1), outputs(n, gait::kAlphaSize);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    features(i, 0) = periodic[i]->features.commanded_speed;
+    if (bilinear) features(i, 1) = periodic[i]->features.terrain_height;
+    outputs.row(i) = periodic[i]->alpha.transpose();
+  }
+  std::shared_ptr<learning::Regressor> regressor;
+  if (bilinear) {
+    regressor = std::make_shared<learning::BilinearInterpolator>("commanded_speed",
+                                                                 "terrain_height", AlphaNameList());
+  } else {
+    regressor = std::make_shared<learning::LinearInterpolator>("commanded_speed", AlphaNameList());
+  }
+  try {
+    regressor->Fit(features, outputs);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(library.string() + ": " + e.what());
+  }
+  return regressor;
+}
+
+std::shared_ptr<const learning::Regressor> LoadGaitPolicy(const std::filesystem::path& path) {
+  if (path.extension() != ".json") return InterpolateGaitLibrary(path);
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(ReadFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
+  }
+  if (json.value("format", "") != "marlo-gait-policy") {
+    throw std::invalid_argument(path.string() + ": field 'format' must be \"marlo-gait-policy\"");
+  }
+  if (json.value("version", 0) != 1) {
+    throw std::invalid_argument(path.string() + ": field 'version' must be 1, got " +
+                                json.value("version", nlohmann::json(nullptr)).dump());
+  }
+  if (!json.contains("regressor")) {
+    throw std::invalid_argument(path.string() + ": field 'regressor' is missing");
+  }
+  return learning::Regressor::FromJson(json.at("regressor"), path.string());
+}
+
+GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
+                       const GaitPolicyConfig& config, std::string name)
+    : LeafSystem(std::move(name)), regressor_(std::move(regressor)), config_(config) {
+  if (!regressor_) throw std::invalid_argument("GaitPolicy '" + get_name() + "': null regressor");
+  if (regressor_->output_names() != AlphaNameList()) {
+    throw std::invalid_argument("GaitPolicy '" + get_name() + "': the regressor's " +
+                                std::to_string(regressor_->num_outputs()) +
+                                " outputs are not the 30 alpha coefficients alpha_theta_0 .. "
+                                "alpha_qKA_sw_5 in order");
+  }
+  for (const std::string& feature : regressor_->feature_names()) {
+    if (feature == "stance_leg_angle")
+      features_.push_back(Feature::kStanceLegAngle);
+    else if (feature == "stance_leg_rate")
+      features_.push_back(Feature::kStanceLegRate);
+    else if (feature == "previous_step_speed")
+      features_.push_back(Feature::kPreviousSpeed);
+    else if (feature == "commanded_speed")
+      features_.push_back(Feature::kCommandedSpeed);
+    else if (feature == "terrain_height")
+      features_.push_back(Feature::kTerrainHeight);
+    else {
+      throw std::invalid_argument("GaitPolicy '" + get_name() + "': unknown feature '" + feature +
+                                  "' (known: stance_leg_angle, stance_leg_rate, "
+                                  "previous_step_speed, commanded_speed, terrain_height)");
+    }
+    if (features_.back() == Feature::kPreviousSpeed) sees_previous_speed_ = true;
+  }
+  DeclareAbstractInputPort<ControlState>("control_state");
+  DeclareAbstractInputPort<OperatorCommand>("command");
+  DeclareAbstractInputPort<TerrainEstimate>("terrain", /*optional=*/true);
+  DeclareVectorOutputPort("alpha", gait::kAlphaSize, &GaitPolicy::CalcAlpha,
+                          DirectFeedthrough::All(), AlphaNameList());
+  DeclareAbstractOutputPort<PolicyStatus>("policy_status", PolicyStatus{}, &GaitPolicy::CalcStatus,
+                                          DirectFeedthrough::All());
+}
+
+PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorCommand& command,
+                                  const TerrainEstimate* terrain) const {
+  PolicyStatus status;
+  status.features.resize(static_cast<Eigen::Index>(features_.size()));
+  for (std::size_t i = 0; i < features_.size(); ++i) {
+    double value = 0;
+    switch (features_[i]) {
+      case Feature::kStanceLegAngle:
+        value = state.stance_leg_angle_at_start;
+        break;
+      case Feature::kStanceLegRate:
+        value = state.stance_leg_rate_at_start;
+        break;
+      case Feature::kPreviousSpeed:
+        value = state.previous_step_speed;
+        break;
+      case Feature::kCommandedSpeed:
+        value = sees_previous_speed_ ? command.target_speed
+                                     : state.previous_step_speed +
+                                           config_.speed_regulation_gain *
+                                               (command.target_speed - state.previous_step_speed);
+        break;
+      case Feature::kTerrainHeight:
+        value = terrain ? terrain->step_height : 0.0;
+        break;
+    }
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    const double lo = regressor_->feature_min()[k], hi = regressor_->feature_max()[k];
+    if (!std::isfinite(value)) value = 0.5 * (lo + hi);
+    if (value < lo || value > hi) {
+      status.clamped = true;
+      status.clamped_features +=
+          (status.clamped_features.empty() ? "" : ",") + regressor_->feature_names()[i];
+      value = std::clamp(value, lo, hi);
+    }
+    status.features[k] = value;
+  }
+  return status;
+}
+
+void GaitPolicy::CalcStatus(const Context& context, PolicyStatus* status) const {
+  const auto& terrain_port = GetInputPort("terrain");
+  *status = Features(
+      GetInputPort("control_state").Eval<ControlState>(context),
+      GetInputPort("command").Eval<OperatorCommand>(context),
+      terrain_port.HasValue(context) ? &terrain_port.Eval<TerrainEstimate>(context) : nullptr);
+}
+
+void GaitPolicy::CalcAlpha(const Context& context, Eigen::VectorXd* alpha) const {
+  const PolicyStatus& status = GetOutputPort("policy_status").Eval<PolicyStatus>(context);
+  regressor_->Predict(status.features, *alpha);
+}
+
+}  // namespace marlo::systems

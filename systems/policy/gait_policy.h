@@ -1,0 +1,81 @@
+#pragma once
+// GaitPolicy: the features of the coming step -> alpha, the 30 Bezier
+// coefficients of its virtual constraints (order: gait/bezier.h).
+//
+//                     +------------+
+//  control_state ---> |            | ---> alpha [30]
+//  command ---------> | GaitPolicy | ---> policy_status (PolicyStatus)
+//  terrain ---------> |            |
+//  (optional)         +------------+
+//
+// The policy is a learning::Regressor loaded from a policy file
+// (marlo-gait-policy JSON) or built from a gait library (interpolation of its
+// solved periodic gaits: linear in speed when the library has one terrain
+// height, bilinear in speed and terrain height otherwise). A regressor whose
+// outputs are not the 30 alpha names, or whose features are not among the
+// known names, is refused. Features outside the trained range are clamped
+// to it, and the status says so.
+//
+// Known feature names: stance_leg_angle, stance_leg_rate (at the step's
+// start), previous_step_speed, commanded_speed, terrain_height. When the
+// regressor does not see previous_step_speed (the interpolated libraries),
+// speed is regulated through the commanded_speed feature:
+//   commanded_speed = v_prev + k (v_cmd - v_prev),  k = speed_regulation_gain,
+// so the policy picks the gait between the present and the target speed.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "learning/regressor.h"
+#include "systems/estimators/control_state.h"
+#include "systems/estimators/terrain_estimator.h"
+#include "systems/framework/leaf_system.h"
+
+namespace marlo::systems {
+
+struct PolicyStatus {
+  Eigen::VectorXd features;      // as fed to the regressor (after clamping)
+  bool clamped = false;          // some feature was outside the trained range
+  std::string clamped_features;  // their names
+};
+
+struct GaitPolicyConfig {
+  double speed_regulation_gain = 1.0;
+};
+
+// Loads a policy file (.json) or a gait library; throws naming the file.
+std::shared_ptr<const learning::Regressor> LoadGaitPolicy(const std::filesystem::path& path);
+// The interpolation policy of a gait library's solved periodic gaits.
+std::shared_ptr<const learning::Regressor> InterpolateGaitLibrary(
+    const std::filesystem::path& library);
+
+class GaitPolicy final : public LeafSystem {
+ public:
+  GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
+             const GaitPolicyConfig& config = {}, std::string name = "policy");
+  const learning::Regressor& regressor() const { return *regressor_; }
+
+  // The regressor's input for a control state, command and terrain estimate.
+  PolicyStatus Features(const ControlState& state, const OperatorCommand& command,
+                        const TerrainEstimate* terrain) const;
+
+ private:
+  enum class Feature {
+    kStanceLegAngle,
+    kStanceLegRate,
+    kPreviousSpeed,
+    kCommandedSpeed,
+    kTerrainHeight
+  };
+  void CalcAlpha(const Context& context, Eigen::VectorXd* alpha) const;
+  void CalcStatus(const Context& context, PolicyStatus* status) const;
+
+  std::shared_ptr<const learning::Regressor> regressor_;
+  GaitPolicyConfig config_;
+  std::vector<Feature> features_;
+  bool sees_previous_speed_ = false;
+};
+
+}  // namespace marlo::systems

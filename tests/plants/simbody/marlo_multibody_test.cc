@@ -1,0 +1,319 @@
+#include "plants/simbody/marlo_multibody.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "plants/model/forward_kinematics.h"
+#include "plants/model/marlo_kinematics.h"
+#include "plants/model/urdf_loader.h"
+#include "plants/terrain/terrain.h"
+
+namespace marlo::plants {
+namespace {
+
+using systems::kNumMotors;
+using Torques = std::array<double, kNumMotors>;
+
+const RobotDescription& Marlo() {
+  static const RobotDescription robot =
+      LoadRobotDescription(std::string(MARLO_SOURCE_DIR) + "/" + kMarloUrdfRelativePath);
+  return robot;
+}
+
+MarloPlantOptions Options(bool planar) {
+  MarloPlantOptions o;
+  o.planar = planar;
+  return o;
+}
+
+// A joint-space PD hold on the motor angles, motor side, as a 1 kHz
+// controller would apply it (Michigan's gains: Kp about 30-80, Kd about 1-2).
+Torques Hold(const systems::MarloSensorMessage& m, const std::array<double, kNumMotors>& target) {
+  Torques tau{};
+  for (int k = 0; k < kNumMotors; ++k) {
+    const bool hip = k == systems::kRightHip || k == systems::kLeftHip;
+    const double kp = hip ? 40.0 : 60.0, kd = hip ? 1.0 : 2.0;
+    tau[k] = kp * (target[k] - m.motor_position[k]) - kd * m.motor_velocity[k];
+  }
+  return tau;
+}
+
+void RunHeld(MarloMultibody* robot, const MarloPose& pose, double duration) {
+  const double dt = robot->options().period;
+  const int n = static_cast<int>(std::round(duration / dt));
+  for (int i = 0; i < n; ++i) robot->Advance(dt, Hold(robot->Sensors(), pose.motor_angle));
+}
+
+class MarloBothPlantsTest : public ::testing::TestWithParam<bool> {};
+INSTANTIATE_TEST_SUITE_P(PlanarAnd3D, MarloBothPlantsTest, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Planar" : "ThreeD"; });
+
+TEST_P(MarloBothPlantsTest, TotalMassAndCenterOfMassEqualTheUrdfSums) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(GetParam()));
+  MarloPose pose = robot.StandingPose(0.85);
+  pose.motor_angle = {-0.3, 0.6, GetParam() ? 0.0 : -0.1, -0.5, 0.2, GetParam() ? 0.0 : 0.05};
+  pose.torso_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
+  robot.SetPose(pose);
+  const MarloGroundTruth truth = robot.GroundTruth();
+  EXPECT_NEAR(truth.total_mass, Marlo().total_mass(), 1e-12);
+
+  MarloLegAngles right{pose.motor_angle[0], pose.motor_angle[1], pose.motor_angle[2]};
+  MarloLegAngles left{pose.motor_angle[3], pose.motor_angle[4], pose.motor_angle[5]};
+  const auto link_poses = LinkPosesInRoot(Marlo(), TreeJointAngles(left, right));
+  Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
+  torso.linear() = pose.torso_orientation.toRotationMatrix();
+  torso.translation() = pose.torso_position;
+  const Eigen::Vector3d expected = torso * CenterOfMassInRoot(Marlo(), link_poses);
+  EXPECT_LT((truth.center_of_mass - expected).norm(), 1e-9)
+      << truth.center_of_mass.transpose() << " vs " << expected.transpose();
+}
+
+TEST_P(MarloBothPlantsTest, LegLengthAndDirectionFollowTheMotorAngles) {
+  const bool planar = GetParam();
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(planar));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> leg_dir(-0.5, 0.5), knee(0.6, 2.4), hip(-0.1, 0.1);
+  for (int trial = 0; trial < 20; ++trial) {
+    MarloPose pose = robot.StandingPose(0.9);
+    double knee_angle[2], direction[2];
+    for (int leg = 0; leg < 2; ++leg) {
+      direction[leg] = leg_dir(rng);
+      knee_angle[leg] = knee(rng);
+      pose.motor_angle[3 * leg + 0] = direction[leg] - knee_angle[leg] / 2;
+      pose.motor_angle[3 * leg + 1] = direction[leg] + knee_angle[leg] / 2;
+      pose.motor_angle[3 * leg + 2] = planar ? 0.0 : hip(rng);
+    }
+    robot.SetPose(pose);
+    const MarloGroundTruth truth = robot.GroundTruth();
+    EXPECT_LT(truth.loop_constraint_error, 1e-8);
+    for (int leg = 0; leg < 2; ++leg) {
+      // Hinge-to-foot in the hip link's axes (torso upright, abduction about x).
+      const Eigen::Matrix3d R_hip =
+          Eigen::AngleAxisd(pose.motor_angle[3 * leg + 2], Eigen::Vector3d::UnitX())
+              .toRotationMatrix();
+      const Eigen::Vector3d v =
+          R_hip.transpose() * (truth.foot_position[leg] - truth.hip_hinge_position[leg]);
+      EXPECT_NEAR(v.norm(), std::cos(knee_angle[leg] / 2), 1e-9);
+      EXPECT_NEAR(v.y(), 0, 1e-9);
+      EXPECT_NEAR(std::atan2(-v.x(), -v.z()), direction[leg], 1e-9);
+    }
+  }
+}
+
+TEST_P(MarloBothPlantsTest, LoopsStayClosedWhileMoving) {
+  // 2 s of flailing on the ground under sinusoidal torques; the 10 s figure
+  // is measured in bench/plants (too slow for a unit test).
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(GetParam()));
+  robot.SetPose(robot.StandingPose(0.85, 0, 0, 0.002));
+  EXPECT_LT(robot.GroundTruth().loop_constraint_error, 1e-8);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = robot.time();
+    const Torques tau = {3 * std::sin(7 * t),  -2 * std::cos(5 * t), 1.5 * std::sin(3 * t),
+                         -3 * std::sin(6 * t), 2 * std::sin(4 * t),  -1 * std::cos(2 * t)};
+    robot.Advance(1e-3, tau);
+    worst = std::max(worst, robot.GroundTruth().loop_constraint_error);
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST_P(MarloBothPlantsTest, EnergyIsConservedInFlight) {
+  MarloPlantOptions o = Options(GetParam());
+  o.contact_enabled = false;
+  o.joint_limits = false;
+  o.integrator = IntegratorKind::kRungeKuttaMerson;
+  o.accuracy = 1e-9;
+  o.constraint_tolerance = 1e-11;
+  MarloMultibody robot(Marlo(), Terrain::Flat(), o);
+  MarloPose pose = robot.StandingPose(0.8);
+  pose.torso_linear_velocity = {0.5, 0, 1.0};
+  pose.torso_angular_velocity = {GetParam() ? 0.0 : 0.3, 0.8, GetParam() ? 0.0 : -0.2};
+  // Knee rates small enough that no knee straightens (a singular
+  // parallelogram) within the 2 s.
+  pose.motor_rate = {0.5, 0.6, GetParam() ? 0.0 : 0.3, -0.4, -0.3, GetParam() ? 0.0 : -0.2};
+  robot.SetPose(pose);
+  const MarloGroundTruth start = robot.GroundTruth();
+  ASSERT_GT(start.kinetic_energy, 5.0);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    robot.Advance(1e-3, Torques{});
+    worst = std::max(worst, std::abs(robot.GroundTruth().total_energy - start.total_energy));
+  }
+  char drift[64];
+  std::snprintf(drift, sizeof drift, "%.3e J of %.3e J (kinetic %.3e J)", worst, start.total_energy,
+                start.kinetic_energy);
+  RecordProperty("energy_drift", drift);
+  EXPECT_LT(worst / std::abs(start.total_energy), 1e-6)
+      << "drift " << worst << " J of " << start.total_energy << " J (kinetic "
+      << start.kinetic_energy << " J)";
+}
+
+TEST_P(MarloBothPlantsTest, StandsOnItsFeetWithTheTorsoFixture) {
+  MarloPlantOptions o = Options(GetParam());
+  o.torso_orientation_fixture = true;
+  MarloMultibody robot(Marlo(), Terrain::Flat(), o);
+  const MarloPose pose = robot.StandingPose(0.9);
+  robot.SetPose(pose);
+  RunHeld(&robot, pose, 1.5);
+  const MarloGroundTruth truth = robot.GroundTruth();
+  const double weight = Marlo().total_mass() * o.gravity;
+  const double vertical = truth.foot_contact_force[0].z() + truth.foot_contact_force[1].z();
+  EXPECT_NEAR(vertical / weight, 1.0, 0.005) << vertical << " N vs m g = " << weight << " N";
+  for (int leg = 0; leg < 2; ++leg) {
+    EXPECT_TRUE(truth.foot_in_contact[leg]);
+    EXPECT_GT(truth.foot_penetration[leg], 0.0005);
+    EXPECT_LT(truth.foot_penetration[leg], 0.005);
+  }
+  // The leg force estimate carries the weight, and the IMU feels 1 g up.
+  const systems::MarloSensorMessage m = robot.Sensors();
+  EXPECT_NEAR((m.leg_force[0] + m.leg_force[1]) / weight, 1.0, 0.01);
+  EXPECT_NEAR(m.imu_linear_acceleration[2], o.gravity, 0.05);
+}
+
+TEST(MarloPlanarTest, RollYawAndLateralPositionStayExactlyZero) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(true));
+  robot.SetPose(robot.StandingPose(0.85, 0, 0, 0.002));
+  for (int i = 0; i < 1000; ++i) {
+    const double t = robot.time();
+    robot.Advance(1e-3, {4 * std::sin(9 * t), 2, 3, -4, std::cos(5 * t), -3}, {30, 40, 10});
+    const MarloGroundTruth g = robot.GroundTruth();
+    ASSERT_EQ(g.pose.torso_position.y(), 0.0);
+    ASSERT_EQ(g.pose.torso_orientation.x(), 0.0);
+    ASSERT_EQ(g.pose.torso_orientation.z(), 0.0);
+    ASSERT_EQ(g.pose.torso_linear_velocity.y(), 0.0);
+    ASSERT_EQ(g.pose.motor_angle[systems::kRightHip], 0.0);
+    ASSERT_EQ(g.pose.motor_angle[systems::kLeftHip], 0.0);
+  }
+}
+
+// A locked robot (torso fixture plus the joint hold) standing on a 10 degree
+// slope: tan(10 deg) = 0.18 of its weight pulls it down the slope.
+double SlideOnSlope(double friction, bool planar) {
+  SlopeTerrain slope;
+  slope.angle_deg = 10;
+  slope.whole_plane = true;
+  MarloPlantOptions o = Options(planar);
+  o.torso_orientation_fixture = true;
+  o.contact.friction = friction;
+  MarloMultibody robot(Marlo(), Terrain::Slope(slope), o);
+  const MarloPose pose = robot.StandingPose(0.9, 0, 0, 0.002);
+  robot.SetPose(pose);
+  RunHeld(&robot, pose, 1.0);
+  const Eigen::Vector3d settled = robot.GroundTruth().pose.torso_position;
+  RunHeld(&robot, pose, 1.0);
+  // Along the slope (the plane rises along +x).
+  const Eigen::Vector3d downhill = -Eigen::Vector3d(std::cos(slope.angle_deg * M_PI / 180), 0,
+                                                    std::sin(slope.angle_deg * M_PI / 180));
+  return (robot.GroundTruth().pose.torso_position - settled).dot(downhill);
+}
+
+TEST_P(MarloBothPlantsTest, HoldsOnASlopeWithFrictionAndSlidesWithout) {
+  const double held = SlideOnSlope(0.6, GetParam());
+  const double slid = SlideOnSlope(0.1, GetParam());
+  RecordProperty("slide_mu_0.6_m", std::to_string(held));
+  RecordProperty("slide_mu_0.1_m", std::to_string(slid));
+  EXPECT_LT(std::abs(held), 1e-4) << "moved " << held << " m in 1 s with mu = 0.6";
+  EXPECT_GT(slid, 0.05) << "moved only " << slid << " m in 1 s with mu = 0.1";
+}
+
+TEST(MarloMultibodyTest, SaturatesMotorTorques) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false));
+  robot.Advance(1e-3, {100, -100, 100, 2, -7, -3.5});
+  const Torques applied = robot.AppliedMotorTorque();
+  const Torques expected = {5, -5, 3, 2, -5, -3};
+  for (int k = 0; k < kNumMotors; ++k) EXPECT_EQ(applied[k], expected[k]) << k;
+
+  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true));
+  planar.Advance(1e-3, {1, 1, 2, 1, 1, 2});
+  EXPECT_EQ(planar.AppliedMotorTorque()[systems::kRightHip], 0.0);
+}
+
+TEST(MarloMultibodyTest, StateCopiesReplayExactly) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false));
+  robot.SetPose(robot.StandingPose(0.85, 0, 0, 0.002));
+  auto drive = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      const double t = robot.time();
+      robot.Advance(1e-3, {std::sin(10 * t), 1, 0, -1, std::cos(3 * t), 0.5});
+    }
+  };
+  drive(100);
+  const MarloPlantState saved = robot.GetState();
+  EXPECT_TRUE(robot.HoldsState(saved));
+  drive(100);
+  const MarloGroundTruth first = robot.GroundTruth();
+  EXPECT_FALSE(robot.HoldsState(saved));
+  MarloPlantState copy = saved;  // copies are deep and keep the revision
+  robot.SetState(copy);
+  EXPECT_TRUE(robot.HoldsState(saved));
+  EXPECT_NEAR(robot.time(), 0.1, 1e-12);
+  drive(100);
+  const MarloGroundTruth second = robot.GroundTruth();
+  // Not bitwise: loading a state restarts the integrator's step-size
+  // history, so the replay agrees to within the integration tolerance.
+  EXPECT_EQ(first.time, second.time);
+  EXPECT_LT((first.pose.torso_position - second.pose.torso_position).norm(), 1e-9);
+  for (int k = 0; k < kNumMotors; ++k)
+    EXPECT_NEAR(first.pose.motor_angle[k], second.pose.motor_angle[k], 1e-9) << k;
+  EXPECT_THROW(robot.SetState(MarloPlantState()), std::invalid_argument);
+}
+
+template <class F>
+std::string MessageOf(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+TEST(MarloMultibodyTest, RejectsBadOptionsAndInputs) {
+  MarloPlantOptions o;
+  o.period = 0.01;
+  EXPECT_NE(MessageOf([&] {
+              MarloMultibody(Marlo(), Terrain::Flat(), o);
+            }).find("MarloPlantOptions.period: expected a value in [1e-4, 2e-3] s"),
+            std::string::npos);
+  o = {};
+  o.contact.friction = -1;
+  EXPECT_NE(MessageOf([&] {
+              MarloMultibody(Marlo(), Terrain::Flat(), o);
+            }).find("MarloPlantOptions.contact.friction"),
+            std::string::npos);
+  o = {};
+  o.contact.model = ContactModel::kSimbodyHalfSpace;
+  WaveFieldTerrain wave;
+  wave.amplitude_x = 0.05;
+  EXPECT_NE(MessageOf([&] {
+              MarloMultibody(Marlo(), Terrain::WaveField(wave), o);
+            }).find("kSimbodyHalfSpace needs a single-plane terrain"),
+            std::string::npos);
+
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false));
+  EXPECT_NE(MessageOf([&] {
+              robot.Advance(1e-3, {0, 0, 0, std::nan(""), 0, 0});
+            }).find("motor_torque[3] (left_motor_a) must be finite"),
+            std::string::npos);
+  EXPECT_NE(MessageOf([&] {
+              robot.Advance(1e-3, Torques{}, {0, INFINITY, 0});
+            }).find("push_force[1] must be finite"),
+            std::string::npos);
+  EXPECT_NE(MessageOf([&] { robot.Advance(0, Torques{}); }).find("dt must be finite and > 0"),
+            std::string::npos);
+
+  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true));
+  MarloPose rolled = planar.StandingPose(0.9);
+  rolled.torso_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+  EXPECT_NE(MessageOf([&] {
+              planar.SetPose(rolled);
+            }).find("(planar): the torso orientation's roll and yaw must be 0"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace marlo::plants
