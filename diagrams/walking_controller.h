@@ -33,7 +33,7 @@ struct WalkingControllerConfig {
   // angle per m/s of last-step speed error (gait_supervisor.h).
   double step_foot_placement_gain = 0.0;
   // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
-  double foot_placement_gain = 0.3;
+  double foot_placement_gain = 0.6;
 };
 
 // Builds the controller; throws naming the file or field on bad input.

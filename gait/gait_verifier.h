@@ -13,6 +13,7 @@
 // record says the step ends in (periodicity, < 1e-6), and every Table I
 // constraint is re-evaluated on the dense trajectory against the exact limits.
 
+#include <string>
 #include <vector>
 
 #include "gait/gait_constraints.h"

@@ -34,6 +34,7 @@ MarloPlant::MarloPlant(const RobotDescription& robot, const Terrain& terrain,
                                               &MarloPlant::CalcGroundTruth,
                                               systems::DirectFeedthrough::None());
   state_index_ = DeclareAbstractState(prototype_->GetState());
+  outputs_index_ = DeclareAbstractState(Outputs{prototype_->Sensors(), prototype_->GroundTruth()});
   engine_index_ = DeclareScratch(EngineSlot{});
   DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.period,
                                          Bind(&MarloPlant::Update));
@@ -64,20 +65,29 @@ void MarloPlant::Update(const systems::Context& context, systems::State* state) 
                            " s but the plant state is at " + std::to_string(engine.time()) + " s");
   engine.Advance(dt, torque, push);
   state->get_mutable_abstract_state<MarloPlantState>(state_index_) = engine.GetState();
+  state->get_mutable_abstract_state<Outputs>(outputs_index_) = {engine.Sensors(),
+                                                                engine.GroundTruth()};
 }
 
+// The outputs are functions of the state, computed once when the state is
+// made (an update, SetPose) and kept beside it: reading them never touches
+// the engine, which at an instant with updates may already hold the next
+// state.
 void MarloPlant::CalcSensors(const systems::Context& context,
                              systems::MarloSensorMessage* out) const {
-  *out = Engine(context).Sensors();
+  *out = context.get_abstract_state<Outputs>(outputs_index_).sensors;
 }
 
 void MarloPlant::CalcGroundTruth(const systems::Context& context, MarloGroundTruth* out) const {
-  *out = Engine(context).GroundTruth();
+  *out = context.get_abstract_state<Outputs>(outputs_index_).ground_truth;
 }
 
 void MarloPlant::SetPose(systems::Context* context, const MarloPose& pose) const {
+  ValidateContext(*context);
   prototype_->SetPose(pose, context->get_time());
   context->get_mutable_abstract_state<MarloPlantState>(state_index_) = prototype_->GetState();
+  context->get_mutable_abstract_state<Outputs>(outputs_index_) = {prototype_->Sensors(),
+                                                                  prototype_->GroundTruth()};
 }
 
 MarloPose MarloPlant::StandingPose(double leg_length, double x, double y, double foot_sink) const {

@@ -26,7 +26,8 @@
 // [t_k, t_{k+1}]. Neither output depends on the inputs at the same instant.
 //
 // State: the whole Simbody state is the context's abstract state 0 (a
-// MarloPlantState); the System stays const. Each context lazily gets its own
+// MarloPlantState), and abstract state 1 keeps the outputs computed from it;
+// the System stays const. Each context lazily gets its own
 // Simbody engine as scratch, which reloads the context's state only when it
 // does not already hold it (after a context copy, a reset, a replay), so the
 // usual step costs one Simbody advance plus one state copy.
@@ -65,6 +66,10 @@ class MarloPlant : public systems::LeafSystem {
 
  private:
   struct EngineSlot;
+  struct Outputs {
+    systems::MarloSensorMessage sensors;
+    MarloGroundTruth ground_truth;
+  };
   MarloMultibody& Engine(const systems::Context& context) const;
   void Update(const systems::Context& context, systems::State* state) const;
   void CalcSensors(const systems::Context& context, systems::MarloSensorMessage* out) const;
@@ -76,6 +81,7 @@ class MarloPlant : public systems::LeafSystem {
   std::unique_ptr<MarloMultibody> prototype_;  // for poses and the initial state
   int state_index_ = 0;
   int engine_index_ = 0;
+  int outputs_index_ = 0;
 };
 
 }  // namespace marlo::plants

@@ -45,7 +45,7 @@ struct GaitSupervisorConfig {
   // Sagittal foot placement: at each step the swing leg's final angle moves
   // by -gain x (v_prev - v_cmd) rad (a faster-than-commanded robot reaches
   // further forward and slows down), clamped to +-max_offset.
-  double foot_placement_gain = 0.3;         // rad per m/s
+  double foot_placement_gain = 0.0;         // rad per m/s
   double foot_placement_max_offset = 0.15;  // rad
 };
 

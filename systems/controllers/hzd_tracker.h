@@ -54,7 +54,7 @@ struct HzdTrackerConfig {
   // nominal gait at the same phase, weighted by b4(s) + b5(s) (the Bernstein
   // weights of the Bezier's last two coefficients) so the correction grows
   // smoothly towards touchdown. Clamped to +-max_offset.
-  double foot_placement_gain = 0.3;        // rad per m/s
+  double foot_placement_gain = 0.6;        // rad per m/s
   double foot_placement_max_offset = 0.2;  // rad
   double damping = 0.5;                    // motor-side N m per joint-side rad/s, safe mode
   double leg_torque_limit = 5.0;           // motor side, N m

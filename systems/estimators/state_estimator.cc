@@ -73,9 +73,10 @@ void StateEstimator::Update(const Context& context, State* next) const {
     next->get_mutable_abstract_state<Memory>(0) = std::move(memory);
     return;
   }
-  memory.stale_ticks =
-      (old.state.valid && m.sequence == old.state.sequence) ? old.stale_ticks + 1 : 0;
-  const bool first = !old.state.valid && old.state.fault.empty();
+  const bool first = !old.seen_message;
+  memory.stale_ticks = (!first && m.sequence == old.last_sequence) ? old.stale_ticks + 1 : 0;
+  memory.seen_message = true;
+  memory.last_sequence = m.sequence;
 
   // Torso attitude: remove the heading, then pitch about +y and roll about +x.
   const Eigen::Quaterniond orientation(m.imu_orientation[0], m.imu_orientation[1],

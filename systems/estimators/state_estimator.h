@@ -48,6 +48,8 @@ class StateEstimator final : public LeafSystem {
     ControlState state;
     int touchdown_count = 0;
     int stale_ticks = 0;
+    bool seen_message = false;
+    std::uint64_t last_sequence = 0;
     double step_start_hip_x = 0;  // hip x relative to the stance foot at step start
   };
   void Update(const Context& context, State* next) const;

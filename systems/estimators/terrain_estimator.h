@@ -16,7 +16,7 @@ namespace marlo::systems {
 struct TerrainEstimate {
   long step_index = -1;    // the step it was measured at (-1: none yet)
   double step_height = 0;  // m, last footfall relative to the previous stance foot
-  double slope = 0;        // rad, atan(step height / step length), uphill positive
+  double slope = 0;        // rad, of the ground along +x (rising forward positive)
 };
 
 struct TerrainEstimatorConfig {

@@ -1,3 +1,3 @@
 marlo_add_test(systems_controllers_test
-  SOURCES pd_controller_test.cc
-  DEPS marlo_controllers)
+  SOURCES gait_supervisor_test.cc hzd_tracker_test.cc pd_controller_test.cc
+  DEPS marlo_controllers marlo_gait marlo_plants_model)

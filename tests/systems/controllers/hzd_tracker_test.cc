@@ -1,0 +1,98 @@
+#include "systems/controllers/hzd_tracker.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gait/bezier.h"
+#include "plants/model/urdf_loader.h"
+
+namespace marlo::systems {
+namespace {
+
+std::shared_ptr<const plants::PlanarRigidModel> Model() {
+  static auto model = std::make_shared<const plants::PlanarRigidModel>(plants::LoadRobotDescription(
+      std::filesystem::path(MARLO_SOURCE_DIR) / "models/marlo/marlo.urdf"));
+  return model;
+}
+
+// A smooth made-up gait: each coordinate moves between two values.
+TrackerCommand Command() {
+  TrackerCommand command;
+  command.mode = ControllerMode::kWalk;
+  const double start[5] = {0.05, -0.25, 0.25, 1.2, 1.4};
+  const double end[5] = {0.05, 0.25, -0.25, 1.2, 1.2};
+  for (int j = 0; j < 5; ++j) {
+    for (int k = 0; k < 6; ++k)
+      command.alpha[gait::AlphaIndex(j, k)] = start[j] + (end[j] - start[j]) * k / 5.0;
+  }
+  return command;
+}
+
+ControlState OnTheGait(const TrackerCommand& command, double t) {
+  gait::BezierGait gait;
+  gait.alpha = command.alpha;
+  const gait::JointSample sample = gait.Evaluate(t);
+  ControlState state;
+  state.valid = true;
+  state.time_in_step = t;
+  state.q = sample.q;
+  state.dq = sample.qdot;
+  return state;
+}
+
+TEST(HzdTrackerTest, InputOutputLinearizationRealizesTheDesiredAccelerations) {
+  HzdTrackerConfig config;
+  config.foot_placement_gain = 0;
+  config.leg_torque_limit = 1e6;  // no saturation for the exactness check
+  HzdTracker tracker(Model(), config);
+  const TrackerCommand command = Command();
+  const ControlState state = OnTheGait(command, 0.1);
+  Eigen::Matrix<double, 6, 1> torque;
+  Eigen::Vector4d error;
+  tracker.Compute(state, command, &torque, &error);
+  EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-12);
+  plants::MotorVector u;
+  u << torque[kRightMotorA], torque[kRightMotorB], torque[kLeftMotorA], torque[kLeftMotorB];
+  const plants::PlanarVector ddq = Model()->Acceleration(state.q, state.dq, u);
+  gait::BezierGait gait;
+  gait.alpha = command.alpha;
+  const gait::JointSample desired = gait.Evaluate(0.1);
+  for (int j : tracker.enforced()) EXPECT_NEAR(ddq[j], desired.qddot[j], 1e-8) << "joint " << j;
+  EXPECT_EQ(tracker.enforced(), (std::array<int, 4>{0, 2, 3, 4}));
+}
+
+TEST(HzdTrackerTest, SaturatesSwapsLegsAndDamps) {
+  HzdTracker tracker(Model());
+  TrackerCommand command = Command();
+  ControlState state = OnTheGait(command, 0.1);
+  state.q[3] += 0.5;  // a large knee error
+  state.stance_leg = kLeftLeg;
+  Eigen::Matrix<double, 6, 1> torque;
+  Eigen::Vector4d error;
+  tracker.Compute(state, command, &torque, &error);
+  EXPECT_LE(torque.cwiseAbs().maxCoeff(), 5.0);
+  EXPECT_NEAR(error[2], 0.5, 1e-12);
+  // The left leg is the stance leg: its motors carry the knee correction.
+  EXPECT_GT(std::abs(torque[kLeftMotorA]) + std::abs(torque[kLeftMotorB]), 1.0);
+
+  command.mode = ControllerMode::kDamping;
+  state.motor_velocity[kRightMotorA] = 2.0;
+  tracker.Compute(state, command, &torque, &error);
+  EXPECT_DOUBLE_EQ(torque[kRightMotorA], -1.0);  // 0.5 N m per rad/s
+  state.valid = false;
+  tracker.Compute(state, command, &torque, &error);
+  EXPECT_EQ(torque.cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(HzdTrackerTest, RejectsBadConfiguration) {
+  HzdTrackerConfig config;
+  config.free_joint = 7;
+  EXPECT_THAT([&] { HzdTracker t(Model(), config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("free_joint must be in 0..4, got 7")));
+  EXPECT_THAT([] { HzdTracker t(nullptr); }, ::testing::ThrowsMessage<std::invalid_argument>(
+                                                 ::testing::HasSubstr("null rigid model")));
+}
+
+}  // namespace
+}  // namespace marlo::systems

@@ -1,0 +1,120 @@
+#include "systems/estimators/state_estimator.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "systems/analysis/simulator.h"
+
+namespace marlo::systems {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A sensor message for a planar configuration: torso pitch theta and, per
+// leg, leg and knee angles (right first).
+MarloSensorMessage Message(std::uint64_t sequence, double t, double theta, double la_r, double ka_r,
+                           double la_l, double ka_l, double force_r, double force_l) {
+  MarloSensorMessage m;
+  m.sequence = sequence;
+  m.time = t;
+  m.motor_position[kRightMotorA] = la_r - ka_r / 2;
+  m.motor_position[kRightMotorB] = la_r + ka_r / 2;
+  m.motor_position[kLeftMotorA] = la_l - ka_l / 2;
+  m.motor_position[kLeftMotorB] = la_l + ka_l / 2;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()));
+  m.imu_orientation = {q.w(), q.x(), q.y(), q.z()};
+  m.leg_force = {force_r, force_l};
+  return m;
+}
+
+struct Harness {
+  StateEstimator estimator;
+  Simulator simulator;
+  explicit Harness(const StateEstimatorConfig& config = {})
+      : estimator(config), simulator(estimator) {}
+  // Feeds `m` and runs the update at the next tick.
+  const ControlState& Feed(const MarloSensorMessage& m) {
+    Context& c = simulator.get_mutable_context();
+    estimator.get_input_port(0).FixValue(&c, m);
+    simulator.AdvanceTo(c.get_time() + estimator.config().period);
+    return estimator.get_output_port(0).Eval<ControlState>(simulator.get_context());
+  }
+};
+
+TEST(StateEstimatorTest, MapsSensorsToThePapersCoordinates) {
+  Harness h;
+  const ControlState& s = h.Feed(Message(1, 0.0, 0.1, -0.2, 1.2, 0.3, 1.0, 400, 10));
+  ASSERT_TRUE(s.valid);
+  EXPECT_EQ(s.stance_leg, kRightLeg);  // the loaded leg
+  EXPECT_NEAR(s.q[0], 0.1, 1e-12);
+  EXPECT_NEAR(s.q[1], -0.2, 1e-12);
+  EXPECT_NEAR(s.q[2], 0.3, 1e-12);
+  EXPECT_NEAR(s.q[3], 1.2, 1e-12);
+  EXPECT_NEAR(s.q[4], 1.0, 1e-12);
+  // Foot at leg length cos(qKA / 2) in the direction theta + qLA.
+  const double length = std::cos(0.6), phi = 0.1 - 0.2;
+  EXPECT_NEAR(s.stance_foot.x(), -length * std::sin(phi), 1e-12);
+  EXPECT_NEAR(s.stance_foot.y(), -length * std::cos(phi), 1e-12);
+}
+
+TEST(StateEstimatorTest, DetectsTouchdownDebouncedAndMeasuresTheStep) {
+  StateEstimatorConfig config;
+  config.touchdown_samples = 3;
+  Harness h(config);
+  std::uint64_t seq = 0;
+  double t = 0;
+  // Right stance, the hip moves forward over the foot; the left (swing) leg is unloaded.
+  for (int k = 0; k < 200; ++k, t += 1e-3)
+    h.Feed(Message(++seq, t, 0, -0.2 + 0.002 * k, 1.0, 0.1, 1.4, 500, 0));
+  EXPECT_EQ(h.Feed(Message(++seq, t, 0, 0.2, 1.0, -0.2, 1.0, 500, 300)).step_index, 0);
+  t += 1e-3;
+  EXPECT_EQ(h.Feed(Message(++seq, t, 0, 0.2, 1.0, -0.2, 1.0, 500, 300)).step_index, 0);
+  t += 1e-3;
+  const ControlState& s = h.Feed(Message(++seq, t, 0, 0.2, 1.0, -0.2, 1.0, 300, 500));
+  EXPECT_EQ(s.step_index, 1);
+  EXPECT_EQ(s.stance_leg, kLeftLeg);
+  EXPECT_NEAR(s.time_in_step, 0.0, 1e-12);
+  // The hip went from above a foot 0.2 rad ahead to 0.2 rad behind.
+  const double length = std::cos(0.5);
+  EXPECT_NEAR(s.previous_step_speed, 2 * length * std::sin(0.2) / t, 1e-9);
+  EXPECT_NEAR(s.last_step.x(), 2 * length * std::sin(0.2), 1e-12);
+  EXPECT_NEAR(s.last_step.y(), 0.0, 1e-12);
+  EXPECT_NEAR(s.stance_leg_angle_at_start, -0.2, 1e-12);
+}
+
+TEST(StateEstimatorTest, NoTouchdownEarlyInTheStep) {
+  Harness h;
+  std::uint64_t seq = 0;
+  double t = 0;
+  for (int k = 0; k < 100; ++k, t += 1e-3) {
+    EXPECT_EQ(h.Feed(Message(++seq, t, 0, 0, 1.0, 0, 1.0, 500, 500)).step_index, 0);
+  }
+}
+
+TEST(StateEstimatorTest, NanAndStaleDataInvalidateTheEstimate) {
+  Harness h;
+  MarloSensorMessage m = Message(1, 0, 0, 0, 1, 0, 1, 500, 0);
+  EXPECT_TRUE(h.Feed(m).valid);
+  for (int k = 0; k < 25; ++k) h.Feed(m);  // the same sequence number
+  const ControlState& stale = h.Feed(m);
+  EXPECT_FALSE(stale.valid);
+  EXPECT_THAT(stale.fault, HasSubstr("stale data in port 'sensors'"));
+  m.sequence = 2;
+  m.motor_position[kLeftMotorB] = std::nan("");
+  const ControlState& bad = h.Feed(m);
+  EXPECT_FALSE(bad.valid);
+  EXPECT_THAT(bad.fault, HasSubstr("non-finite value in port 'sensors' (sequence 2)"));
+}
+
+TEST(StateEstimatorTest, RejectsBadConfiguration) {
+  StateEstimatorConfig config;
+  config.touchdown_samples = 0;
+  EXPECT_THAT([&] { StateEstimator e(config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("must be positive")));
+}
+
+}  // namespace
+}  // namespace marlo::systems

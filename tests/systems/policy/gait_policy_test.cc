@@ -1,0 +1,86 @@
+#include "systems/policy/gait_policy.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gait/bezier.h"
+#include "gait/gait_library.h"
+#include "learning/linear_interpolator.h"
+
+namespace marlo::systems {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+std::vector<std::string> Alpha() {
+  const auto names = gait::AlphaNames();
+  return {names.begin(), names.end()};
+}
+
+std::shared_ptr<learning::Regressor> SpeedPolicy() {
+  auto li = std::make_shared<learning::LinearInterpolator>("commanded_speed", Alpha());
+  Eigen::MatrixXd x(2, 1), y(2, 30);
+  x << -1.0, 1.0;
+  y.row(0).setConstant(-1.0);
+  y.row(1).setConstant(1.0);
+  li->Fit(x, y);
+  return li;
+}
+
+TEST(GaitPolicyTest, RegulatesSpeedThroughTheCommandedSpeedFeature) {
+  GaitPolicyConfig config;
+  config.speed_regulation_gain = 0.5;
+  GaitPolicy policy(SpeedPolicy(), config);
+  auto context = policy.CreateDefaultContext();
+  ControlState state;
+  state.previous_step_speed = 0.2;
+  policy.GetInputPort("control_state").FixValue(context.get(), state);
+  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{0.6, false});
+  // Feature 0.2 + 0.5 (0.6 - 0.2) = 0.4, interpolated linearly.
+  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.4, 1e-12);
+  EXPECT_FALSE(policy.GetOutputPort("policy_status").Eval<PolicyStatus>(*context).clamped);
+}
+
+TEST(GaitPolicyTest, ClampsFeaturesOutsideTheTrainedRangeAndSaysSo) {
+  GaitPolicy policy(SpeedPolicy());
+  auto context = policy.CreateDefaultContext();
+  policy.GetInputPort("control_state").FixValue(context.get(), ControlState{});
+  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{3.0, false});
+  const PolicyStatus& status = policy.GetOutputPort("policy_status").Eval<PolicyStatus>(*context);
+  EXPECT_TRUE(status.clamped);
+  EXPECT_EQ(status.clamped_features, "commanded_speed");
+  EXPECT_EQ(status.features[0], 1.0);
+  EXPECT_EQ(policy.GetOutputPort("alpha").Eval(*context)[0], 1.0);
+}
+
+TEST(GaitPolicyTest, RefusesRegressorsOfTheWrongShape) {
+  auto wrong_outputs = std::make_shared<learning::LinearInterpolator>(
+      "commanded_speed", std::vector<std::string>{"a", "b"});
+  EXPECT_THAT([&] { GaitPolicy p(wrong_outputs); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("2 outputs are not the 30 alpha coefficients")));
+  auto wrong_feature = std::make_shared<learning::LinearInterpolator>("wind_speed", Alpha());
+  EXPECT_THAT([&] { GaitPolicy p(wrong_feature); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("unknown feature 'wind_speed'")));
+}
+
+TEST(GaitPolicyTest, InterpolatesTheShippedLibrary) {
+  const std::filesystem::path library =
+      std::filesystem::path(MARLO_SOURCE_DIR) / "models/gaits/train_periodic.jsonl";
+  auto regressor = LoadGaitPolicy(library);
+  EXPECT_EQ(regressor->kind(), "bilinear_interpolation");
+  EXPECT_EQ(regressor->feature_names(),
+            (std::vector<std::string>{"commanded_speed", "terrain_height"}));
+  // At a grid point the policy returns that gait's alpha exactly.
+  const gait::GaitLibrary gaits = gait::LoadGaitLibrary(library);
+  const gait::GaitRecord& record = gaits.records.front();
+  const Eigen::VectorXd alpha = regressor->Predict(
+      Eigen::Vector2d(record.features.commanded_speed, record.features.terrain_height));
+  EXPECT_LT((alpha - Eigen::VectorXd(record.alpha)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_THAT([] { LoadGaitPolicy("/nonexistent/policy.json"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("/nonexistent/policy.json")));
+}
+
+}  // namespace
+}  // namespace marlo::systems
