@@ -60,34 +60,15 @@ void BilinearInterpolator::Predict(const Eigen::Ref<const Eigen::VectorXd>& feat
 }
 
 nlohmann::json BilinearInterpolator::ModelToJson() const {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index k = 0; k < values_.rows(); ++k) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < values_.cols(); ++j) row.push_back(values_(k, j));
-    rows.push_back(row);
-  }
-  return {{"grid0", grid0_}, {"grid1", grid1_}, {"values", rows}};
+  return {{"grid0", grid0_}, {"grid1", grid1_}, {"values", RowsToJson(values_)}};
 }
 
 void BilinearInterpolator::ModelFromJson(const nlohmann::json& model, const std::string& source) {
   try {
     grid0_ = model.at("grid0").get<std::vector<double>>();
     grid1_ = model.at("grid1").get<std::vector<double>>();
-    const auto rows = model.at("values").get<std::vector<std::vector<double>>>();
-    if (grid0_.empty() || grid1_.empty() || rows.size() != grid0_.size() * grid1_.size()) {
-      throw std::invalid_argument("values has " + std::to_string(rows.size()) + " rows for a " +
-                                  std::to_string(grid0_.size()) + " x " +
-                                  std::to_string(grid1_.size()) + " grid");
-    }
-    values_.resize(static_cast<Eigen::Index>(rows.size()), num_outputs());
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      if (static_cast<int>(rows[k].size()) != num_outputs()) {
-        throw std::invalid_argument("row " + std::to_string(k) + " has " +
-                                    std::to_string(rows[k].size()) + " values for " +
-                                    std::to_string(num_outputs()) + " outputs");
-      }
-      for (int j = 0; j < num_outputs(); ++j) values_(static_cast<Eigen::Index>(k), j) = rows[k][j];
-    }
+    if (grid0_.empty() || grid1_.empty()) throw std::invalid_argument("a grid is empty");
+    values_ = RowsFromJson(model.at("values"), grid0_.size() * grid1_.size());
   } catch (const std::exception& e) {
     throw std::invalid_argument(source + ": bilinear_interpolation model: " + e.what());
   }

@@ -41,32 +41,14 @@ void LinearInterpolator::Predict(const Eigen::Ref<const Eigen::VectorXd>& featur
 }
 
 nlohmann::json LinearInterpolator::ModelToJson() const {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index k = 0; k < values_.rows(); ++k) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < values_.cols(); ++j) row.push_back(values_(k, j));
-    rows.push_back(row);
-  }
-  return {{"knots", knots_}, {"values", rows}};
+  return {{"knots", knots_}, {"values", RowsToJson(values_)}};
 }
 
 void LinearInterpolator::ModelFromJson(const nlohmann::json& model, const std::string& source) {
   try {
     knots_ = model.at("knots").get<std::vector<double>>();
-    const auto rows = model.at("values").get<std::vector<std::vector<double>>>();
-    if (rows.size() != knots_.size() || knots_.empty()) {
-      throw std::invalid_argument("values has " + std::to_string(rows.size()) + " rows for " +
-                                  std::to_string(knots_.size()) + " knots");
-    }
-    values_.resize(static_cast<Eigen::Index>(rows.size()), num_outputs());
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      if (static_cast<int>(rows[k].size()) != num_outputs()) {
-        throw std::invalid_argument("row " + std::to_string(k) + " has " +
-                                    std::to_string(rows[k].size()) + " values for " +
-                                    std::to_string(num_outputs()) + " outputs");
-      }
-      for (int j = 0; j < num_outputs(); ++j) values_(static_cast<Eigen::Index>(k), j) = rows[k][j];
-    }
+    if (knots_.empty()) throw std::invalid_argument("knots is empty");
+    values_ = RowsFromJson(model.at("values"), knots_.size());
   } catch (const std::exception& e) {
     throw std::invalid_argument(source + ": linear_interpolation model: " + e.what());
   }

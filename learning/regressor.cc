@@ -68,6 +68,35 @@ void Regressor::CheckPredictSizes(Eigen::Index feature_size, Eigen::Index output
   }
 }
 
+nlohmann::json Regressor::RowsToJson(const Eigen::MatrixXd& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < rows.rows(); ++k) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < rows.cols(); ++j) row.push_back(rows(k, j));
+    out.push_back(row);
+  }
+  return out;
+}
+
+Eigen::MatrixXd Regressor::RowsFromJson(const nlohmann::json& json,
+                                        std::size_t expected_rows) const {
+  const auto rows = json.get<std::vector<std::vector<double>>>();
+  if (rows.size() != expected_rows || rows.empty()) {
+    throw std::invalid_argument("values has " + std::to_string(rows.size()) + " rows, expected " +
+                                std::to_string(expected_rows));
+  }
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(rows.size()), num_outputs());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (static_cast<int>(rows[k].size()) != num_outputs()) {
+      throw std::invalid_argument("row " + std::to_string(k) + " has " +
+                                  std::to_string(rows[k].size()) + " values for " +
+                                  std::to_string(num_outputs()) + " outputs");
+    }
+    for (int j = 0; j < num_outputs(); ++j) values(static_cast<Eigen::Index>(k), j) = rows[k][j];
+  }
+  return values;
+}
+
 nlohmann::json Regressor::ToJson() const {
   return {{"kind", kind()},
           {"features", feature_names_},

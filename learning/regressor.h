@@ -42,6 +42,9 @@ class Regressor {
   void CheckTrainingData(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs) const;
   void CheckPredictSizes(Eigen::Index feature_size, Eigen::Index output_size) const;
   virtual nlohmann::json ModelToJson() const = 0;
+  // A matrix as a JSON array of rows, and back (checking num_outputs() columns).
+  static nlohmann::json RowsToJson(const Eigen::MatrixXd& rows);
+  Eigen::MatrixXd RowsFromJson(const nlohmann::json& rows, std::size_t expected_rows) const;
   virtual void ModelFromJson(const nlohmann::json& model, const std::string& source) = 0;
 
   std::vector<std::string> feature_names_;

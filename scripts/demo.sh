@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Set-up, build and run the default demo; results land in out/demo/.
+# Set-up, build and run the default demo: 20 s of planar MARLO walking at
+# 0.8 m/s under the learned-gait controller, then a video of it. Results land
+# in out/demo/ (log.csv, diagram.dot/.png, summary.json, walk.mp4).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh release
-./build/release/apps/marlo_pendulum_demo/marlo-pendulum-demo --out out/demo "$@"
+./build/release/apps/marlo_sim/marlo-sim --scenario models/scenarios/planar_walk_0.8.yaml \
+  --out out/demo --video out/demo/walk.mp4 "$@"

@@ -1,0 +1,31 @@
+# marlo-sim: scenario files in, a walking run's log, diagram and summary out.
+#
+# marlo_sim_core: scenario reading, run summaries and the fall monitor (no
+# diagram code, so it is built and tested on its own). marlo_sim_lib: the
+# runner the app and the acceptance tests share; it needs
+# diagrams::MakeWalkingSimulation.
+marlo_add_library(marlo_sim_core
+  SOURCES
+    scenario.cc
+    run_summary.cc
+    fall_monitor.cc
+  PUBLIC_DEPS marlo_systems marlo_terrain marlo_plants_simbody
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+# Relative paths in scenarios fall back to the repository's models/ folder.
+target_compile_definitions(marlo_sim_core PRIVATE MARLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(TARGET marlo_diagrams AND EXISTS "${PROJECT_SOURCE_DIR}/diagrams/walking_simulation.cc")
+  marlo_add_library(marlo_sim_lib
+    SOURCES scenario_runner.cc
+    PUBLIC_DEPS marlo_sim_core marlo_diagrams marlo_plants_simbody)
+  set(marlo_sim_video_deps)
+  if(TARGET marlo_render)
+    set(marlo_sim_video_deps marlo_render marlo_plants_model)
+  endif()
+  marlo_add_app(marlo-sim
+    SOURCES main.cc
+    DEPS marlo_sim_lib CLI11::CLI11 ${marlo_sim_video_deps})
+  if(TARGET marlo_render)
+    target_compile_definitions(marlo-sim PRIVATE MARLO_SIM_WITH_VIDEO)
+  endif()
+endif()

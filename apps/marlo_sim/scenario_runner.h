@@ -1,0 +1,54 @@
+#pragma once
+// Runs a scenario end to end: builds the walking simulation
+// (diagrams::MakeWalkingSimulation), sets the fall monitor, simulates and
+// writes the outputs. What `marlo-sim` does, and what the acceptance tests
+// run, so both take the same path.
+//
+// Outputs in RunOptions::out_dir (when set):
+//   diagram.dot (+ diagram.png where Graphviz is installed), written first;
+//   log.csv, the log sink's samples;
+//   summary.json, the RunSummary (apps/marlo_sim/run_summary.h).
+// An exception during the run or an interrupt does not lose the run: the log
+// so far and a summary whose "error" says what happened are still written.
+// Every file is written atomically.
+
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/marlo_sim/run_summary.h"
+#include "apps/marlo_sim/scenario.h"
+#include "systems/primitives/vector_log_sink.h"
+
+namespace marlo::sim {
+
+struct RunOptions {
+  std::filesystem::path out_dir;   // empty: write nothing
+  std::optional<double> duration;  // s; overrides the scenario's
+  double realtime_rate = 0;        // 0: as fast as possible; 1: wall-clock pace
+  // Advance one control period at a time and time each (tick_p50_us,
+  // tick_p99_us in the summary).
+  bool benchmark = false;
+  bool render_diagram_png = true;
+  // Set (e.g. by a SIGINT handler) to stop the run at the next step.
+  const std::atomic<bool>* interrupt = nullptr;
+  SummaryOptions summary;
+};
+
+struct RunResult {
+  RunSummary summary;
+  std::vector<std::filesystem::path> written;  // files written, in order
+  // The log sink's samples and their column names (as in log.csv, without
+  // "time"), for callers that look closer than the summary.
+  systems::VectorLog log;
+  std::vector<std::string> log_columns;
+};
+
+// Throws (after writing summary.json with the error, when out_dir is set) if
+// the simulation cannot be built; errors during the run are reported in
+// RunResult::summary.error instead.
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace marlo::sim
