@@ -14,6 +14,7 @@ marlo_add_library(marlo_render
     bitmap_font.cc
     camera.cc
     ffmpeg_video_writer.cc
+    frame_publisher.cc
     height_field_mesh.cc
     image.cc
     log_video.cc
@@ -33,6 +34,7 @@ marlo_add_library(marlo_render
     Eigen3::Eigen
     marlo_plants_model
     marlo_terrain
+    marlo_systems
   PRIVATE_DEPS
     PkgConfig::OSMESA
     ZLIB::ZLIB)

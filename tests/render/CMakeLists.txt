@@ -5,6 +5,7 @@ marlo_add_test(render_test
     bitmap_font_test.cc
     camera_test.cc
     ffmpeg_video_writer_test.cc
+    frame_publisher_test.cc
     height_field_mesh_test.cc
     image_test.cc
     log_video_test.cc
@@ -16,6 +17,7 @@ marlo_add_test(render_test
     triangle_mesh_test.cc
   DEPS
     marlo_render
+    marlo_plants_model
     ZLIB::ZLIB
   LABELS
     render)
