@@ -11,5 +11,5 @@ marlo_add_library(marlo_gait
     gait_verifier.cc
     gait_spec.cc
     gait_builder.cc
-  PUBLIC_DEPS Eigen3::Eigen marlo_plants_rigid
+  PUBLIC_DEPS Eigen3::Eigen marlo_plants_rigid marlo_systems
   PRIVATE_DEPS nlohmann_json::nlohmann_json NLopt::nlopt yaml-cpp Threads::Threads)

@@ -1,5 +1,7 @@
 #include "gait/gait_library.h"
 
+#include "systems/framework/atomic_file.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -87,13 +89,6 @@ class FieldReader {
   const Json& object_;
   const std::string& where_;
 };
-
-void FsyncPath(const fs::path& path, int flags) {
-  const int fd = ::open(path.c_str(), flags);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
 
 bool RecordLess(const GaitRecord& a, const GaitRecord& b) {
   if (a.task_index != b.task_index) return a.task_index < b.task_index;
@@ -321,38 +316,6 @@ GaitLibrary LoadGaitLibrary(const fs::path& library, ReadReport* report) {
   out.spec_json = f.Get("spec").dump();
   out.records = ReadGaitRecords(library, report);
   return out;
-}
-
-void WriteFileAtomically(const fs::path& path, std::string_view text) {
-  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::random_device rd;
-  const fs::path temp = folder / ("." + path.filename().string() + ".tmp" +
-                                  std::to_string(::getpid()) + "_" + std::to_string(rd()));
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) {
-    throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
-  }
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string reason = std::strerror(errno);
-      ::close(fd);
-      fs::remove(temp);
-      throw std::runtime_error("cannot write '" + path.string() + "': " + reason);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp);
-    throw std::runtime_error("cannot rename onto '" + path.string() + "': " + ec.message());
-  }
-  FsyncPath(folder, O_RDONLY | O_DIRECTORY);
 }
 
 void WriteGaitLibrary(const fs::path& library, const GaitLibrary& gaits) {

@@ -22,8 +22,12 @@
 #include <vector>
 
 #include "gait/gait_record.h"
+#include "systems/framework/atomic_file.h"
 
 namespace marlo::gait {
+
+// Files are written through the framework's atomic writer.
+using systems::WriteFileAtomically;
 
 inline constexpr int kGaitLibraryVersion = 1;
 inline constexpr std::string_view kGaitLibraryFormat = "marlo-gait-library";
@@ -65,7 +69,6 @@ std::vector<GaitRecord> ReadGaitRecords(const std::filesystem::path& path,
 GaitLibrary LoadGaitLibrary(const std::filesystem::path& library, ReadReport* report = nullptr);
 
 // Writes text to path atomically (temp file in the same folder, fsync, rename).
-void WriteFileAtomically(const std::filesystem::path& path, std::string_view text);
 
 // Writes both files atomically, records sorted by (task_index, step_index).
 void WriteGaitLibrary(const std::filesystem::path& library, const GaitLibrary& gaits);

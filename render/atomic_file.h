@@ -1,11 +1,10 @@
 #pragma once
-// Files are written to a temporary name in the destination's own folder and
+// Videos are written to a temporary name in the destination's own folder and
 // renamed over the destination once complete, so a reader never sees half a
-// PNG or half a video, and a failed run leaves the previous file untouched.
+// video, and a failed run leaves the previous file untouched (PNGs and other
+// files go through systems/framework/atomic_file.h).
 
-#include <cstdint>
 #include <filesystem>
-#include <span>
 
 namespace marlo::render {
 
@@ -13,9 +12,5 @@ namespace marlo::render {
 // The original extension is kept last so tools that infer the format from
 // the name (ffmpeg) still can.
 std::filesystem::path TemporarySiblingPath(const std::filesystem::path& target);
-
-// Writes `bytes` to `target` atomically; throws std::runtime_error naming the
-// file and the system error on failure.
-void WriteFileAtomically(const std::filesystem::path& target, std::span<const std::uint8_t> bytes);
 
 }  // namespace marlo::render

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/atomic_file.h"
+#include "systems/framework/atomic_file.h"
 
 namespace marlo::render {
 namespace {
@@ -70,7 +70,9 @@ std::vector<std::uint8_t> EncodePng(const Image& image) {
 }
 
 void WritePng(const std::filesystem::path& path, const Image& image) {
-  WriteFileAtomically(path, EncodePng(image));
+  const std::vector<std::uint8_t> png = EncodePng(image);
+  systems::WriteFileAtomically(
+      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace marlo::render

@@ -68,9 +68,13 @@ TEST(PngWriterTest, WritesTheFileAtomicallyWithNoTemporaryLeft) {
 }
 
 TEST(PngWriterTest, ReportsAnUnwritableFolder) {
-  EXPECT_THAT([] { WritePng("/nonexistent-folder/x.png", Image(2, 2)); },
-              ::testing::ThrowsMessage<std::runtime_error>(
-                  ::testing::HasSubstr("cannot write /nonexistent-folder/x.png")));
+  // Missing folders are created; a folder that is a file cannot be.
+  const auto file = std::filesystem::temp_directory_path() / "marlo_png_writer_not_a_folder";
+  WritePng(file, Image(2, 2));
+  EXPECT_THAT([&] { WritePng(file / "x.png", Image(2, 2)); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr(
+                  "cannot write '" + (file / "x.png").string() + "': cannot create its folder")));
+  std::filesystem::remove(file);
 }
 
 }  // namespace

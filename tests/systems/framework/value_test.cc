@@ -55,6 +55,8 @@ TEST(AtomicFileTest, WritesAndReadsBack) {
   EXPECT_EQ(ReadFile(path), "hello\n");
   WriteFileAtomically(path, "again\n");
   EXPECT_EQ(ReadFile(path), "again\n");
+  EXPECT_THAT([&] { WriteFileAtomically(path / "under_a_file.txt", "x"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("cannot create its folder")));
   EXPECT_THAT([] { ReadFile("/nonexistent/file.txt"); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("/nonexistent/file.txt")));
   std::filesystem::remove_all(path.parent_path());
