@@ -18,12 +18,19 @@ GaitSupervisor::GaitSupervisor(const GaitSupervisorConfig& config, std::string n
   DeclareAbstractInputPort<OperatorCommand>("command");
   DeclareVectorInputPort("alpha", gait::kAlphaSize);
   DeclareAbstractState(Memory{});
+  // One decision per state, memoized; both outputs and the update read it.
+  DeclareAbstractOutputPort<Memory>(
+      "decision", Memory{},
+      [this](const Context& context, Memory* out) { *out = Decide(context); });
   DeclareAbstractOutputPort<TrackerCommand>(
-      "tracker_command", TrackerCommand{},
-      [this](const Context& context, TrackerCommand* out) { *out = Decide(context).command; });
+      "tracker_command", TrackerCommand{}, [this](const Context& context, TrackerCommand* out) {
+        *out = GetOutputPort("decision").Eval<Memory>(context).command;
+      });
   DeclareAbstractOutputPort<SupervisorStatus>(
       "supervisor_status", SupervisorStatus{},
-      [this](const Context& context, SupervisorStatus* out) { *out = Decide(context).status; });
+      [this](const Context& context, SupervisorStatus* out) {
+        *out = GetOutputPort("decision").Eval<Memory>(context).status;
+      });
   DeclarePeriodicUnrestrictedUpdateEvent(config.period, 0, Bind(&GaitSupervisor::Update));
 }
 
@@ -54,7 +61,7 @@ Eigen::Matrix<double, 30, 1> GaitSupervisor::Rebase(const Eigen::Matrix<double, 
 }
 
 void GaitSupervisor::Update(const Context& context, State* next) const {
-  next->get_mutable_abstract_state<Memory>(0) = Decide(context);
+  next->get_mutable_abstract_state<Memory>(0) = GetOutputPort("decision").Eval<Memory>(context);
 }
 
 GaitSupervisor::Memory GaitSupervisor::Decide(const Context& context) const {

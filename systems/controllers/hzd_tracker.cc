@@ -38,6 +38,7 @@ HzdTracker::HzdTracker(std::shared_ptr<const plants::PlanarRigidModel> model,
   DeclareAbstractInputPort<ControlState>("control_state");
   DeclareAbstractInputPort<TrackerCommand>("tracker_command");
   std::vector<std::string> motor_names(kMotorNames.begin(), kMotorNames.end());
+  DeclareAbstractOutputPort<LawOutput>("law", LawOutput{}, &HzdTracker::CalcLaw);
   DeclareVectorOutputPort("motor_torque", kNumMotors, &HzdTracker::CalcTorque,
                           DirectFeedthrough::All(), motor_names);
   DeclareVectorOutputPort("tracking_error", 4, &HzdTracker::CalcError, DirectFeedthrough::All(),
@@ -128,20 +129,19 @@ void HzdTracker::Compute(const ControlState& state, const TrackerCommand& comman
   }
 }
 
-void HzdTracker::CalcTorque(const Context& context, Eigen::VectorXd* torque) const {
-  Eigen::Matrix<double, 6, 1> tau;
-  Eigen::Vector4d error;
+// Both outputs come from one evaluation of the law per state: the torque is
+// computed once and the error kept beside it, in a memoized output.
+void HzdTracker::CalcLaw(const Context& context, LawOutput* out) const {
   Compute(get_input_port(0).Eval<ControlState>(context),
-          get_input_port(1).Eval<TrackerCommand>(context), &tau, &error);
-  *torque = tau;
+          get_input_port(1).Eval<TrackerCommand>(context), &out->torque, &out->error);
+}
+
+void HzdTracker::CalcTorque(const Context& context, Eigen::VectorXd* torque) const {
+  *torque = GetOutputPort("law").Eval<LawOutput>(context).torque;
 }
 
 void HzdTracker::CalcError(const Context& context, Eigen::VectorXd* error) const {
-  Eigen::Matrix<double, 6, 1> tau;
-  Eigen::Vector4d e;
-  Compute(get_input_port(0).Eval<ControlState>(context),
-          get_input_port(1).Eval<TrackerCommand>(context), &tau, &e);
-  *error = e;
+  *error = GetOutputPort("law").Eval<LawOutput>(context).error;
 }
 
 }  // namespace marlo::systems

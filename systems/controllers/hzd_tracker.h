@@ -15,7 +15,8 @@
 //  control_state ----> |            |
 //  (ControlState)      | HzdTracker | ---> motor_torque [6] (motor side, N m)
 //  tracker_command --> |            | ---> tracking_error [4] (rad)
-//  (TrackerCommand)    +------------+
+//  (TrackerCommand)    |            | ---> law (both of the above, computed once)
+//                      +------------+
 //
 // Two laws (config.law):
 //  - kInputOutputLinearization: on the rigid planar model with the stance foot
@@ -75,6 +76,11 @@ class HzdTracker final : public LeafSystem {
   const std::array<int, 4>& enforced() const { return enforced_; }
 
  private:
+  struct LawOutput {
+    Eigen::Matrix<double, 6, 1> torque = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Vector4d error = Eigen::Vector4d::Zero();
+  };
+  void CalcLaw(const Context& context, LawOutput* out) const;
   void CalcTorque(const Context& context, Eigen::VectorXd* torque) const;
   void CalcError(const Context& context, Eigen::VectorXd* error) const;
 
