@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Set-up, build and run the default demo: 20 s of planar MARLO walking at
 # 0.8 m/s under the learned-gait controller, then a video of it. Results land
-# in out/demo/ (log.csv, diagram.dot/.png, summary.json, walk.mp4).
+# in out/demo/ (log.csv, diagram.dot/.png, summary.json, walk.mp4; --video is
+# relative to --out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh release
 ./build/release/apps/marlo_sim/marlo-sim --scenario models/scenarios/planar_walk_0.8.yaml \
-  --out out/demo --video out/demo/walk.mp4 "$@"
+  --out out/demo --video walk.mp4 "$@"
