@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "diagrams/operator_command_source.h"
@@ -23,28 +22,36 @@ std::filesystem::path InitialStateLibrary(const WalkingSimulationConfig& config)
   return config.controller.urdf.parent_path().parent_path() / "gaits" / "train_periodic.jsonl";
 }
 
-// The post-impact state of the solved periodic gait on flat ground nearest
-// `speed`, placed with its stance (right) foot on the terrain at x = 0.
+// The post-impact state of a periodic gait at `speed` on flat ground,
+// interpolated linearly between the library's two solved periodic gaits that
+// bracket it (as the interpolation policy does with alpha; starting from a
+// neighbouring gait's state instead makes a transient the controller may not
+// survive), placed with its stance (right) foot on the terrain at x = 0.
 plants::MarloPose InitialPose(const plants::RobotDescription& robot, const plants::Terrain& terrain,
                               const std::filesystem::path& library, double speed, bool planar) {
   const gait::GaitLibrary gaits = gait::LoadGaitLibrary(library);
-  const gait::GaitRecord* best = nullptr;
-  double best_distance = std::numeric_limits<double>::infinity();
+  const gait::GaitRecord* below = nullptr;
+  const gait::GaitRecord* above = nullptr;
   for (const auto& record : gaits.records) {
-    if (record.kind != gait::GaitKind::kPeriodic || record.status != "solved") continue;
-    const double distance = std::abs(record.features.commanded_speed - speed) +
-                            10 * std::abs(record.features.terrain_height);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = &record;
+    if (record.kind != gait::GaitKind::kPeriodic || record.status != "solved" ||
+        std::abs(record.features.terrain_height) > 1e-9) {
+      continue;
     }
+    const double v = record.features.commanded_speed;
+    if (v <= speed && (!below || v > below->features.commanded_speed)) below = &record;
+    if (v >= speed && (!above || v < above->features.commanded_speed)) above = &record;
   }
-  if (best == nullptr) {
+  if (!below) below = above;
+  if (!above) above = below;
+  if (below == nullptr) {
     throw std::invalid_argument(library.string() +
-                                ": no solved periodic gait for the initial state");
+                                ": no solved periodic gait on flat ground for the initial state");
   }
+  const double v0 = below->features.commanded_speed, v1 = above->features.commanded_speed;
+  const double w = v1 > v0 ? (speed - v0) / (v1 - v0) : 0.0;
+  const plants::PlanarVector q = (1 - w) * below->q0 + w * above->q0;
+  const plants::PlanarVector dq = (1 - w) * below->qdot0 + w * above->qdot0;
   const plants::PlanarRigidModel model(robot);
-  const plants::PlanarVector q = best->q0, dq = best->qdot0;
   const plants::MotorVector angles = plants::PlanarRigidModel::MotorAngles(q);
   const plants::MotorVector rates = plants::PlanarRigidModel::MotorAngles(dq);
   const Eigen::Vector2d hip = model.HipPosition(q);

@@ -128,12 +128,13 @@ TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
             << split.segments[1].mean_error_mps << " m/s\n";
 }
 
-// Waits for walking at 0.5 m/s (between the library's 0.4 and 0.6 m/s
-// gaits): on the 11:00 UTC run the robot walked forward for about 2 s, then
-// turned and walked backward at about 1.1 m/s (steady error -1.20 m/s before
-// the push); it fell after the backward push.
+INSTANTIATE_TEST_SUITE_P(WalkingAtHalfAMetrePerSecond, PushAcceptance,
+                         ::testing::Values("backward"));
+// Waits for a controller that survives the forward push: with the walk at
+// 0.5 m/s started on its own gait the robot falls at 8.9 s, 0.5 s after the
+// 200 N forward push (8.0 to 8.35 s) ends.
 INSTANTIATE_TEST_SUITE_P(DISABLED_WalkingAtHalfAMetrePerSecond, PushAcceptance,
-                         ::testing::Values("forward", "backward"));
+                         ::testing::Values("forward"));
 
 class SlopeAcceptance : public ::testing::TestWithParam<std::string> {};
 
@@ -142,9 +143,10 @@ TEST_P(SlopeAcceptance, WalksOntoTheSlope) {
   EXPECT_GT(s.distance_m, 4.0);
 }
 
-// Waits for walking at 0.5 m/s (see the pushes): on the 11:00 UTC run the
-// robot walked backward at about 1.2 m/s and never reached either slope.
-INSTANTIATE_TEST_SUITE_P(DISABLED_TenDegrees, SlopeAcceptance, ::testing::Values("up10", "down10"));
+INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10"));
+// Waits for the terrain policy to hold the uphill: the robot reaches the
+// 10 deg slope and falls on it after about 3 m.
+INSTANTIATE_TEST_SUITE_P(DISABLED_TenDegrees, SlopeAcceptance, ::testing::Values("up10"));
 
 }  // namespace
 }  // namespace marlo::sim
