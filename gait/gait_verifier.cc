@@ -1,5 +1,7 @@
 #include "gait/gait_verifier.h"
 
+#include "systems/analysis/dormand_prince45_integrator.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -11,20 +13,6 @@ namespace marlo::gait {
 namespace {
 
 using State = Eigen::Matrix<double, 10, 1>;
-
-// Dormand-Prince 5(4) tableau.
-constexpr double kC[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
-constexpr double kA[7][6] = {
-    {0, 0, 0, 0, 0, 0},
-    {1.0 / 5, 0, 0, 0, 0, 0},
-    {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
-    {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0},
-    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0},
-    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0},
-    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-constexpr double kB5[7] = {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0};
-constexpr double kB4[7] = {5179.0 / 57600, 0,       7571.0 / 16695, 393.0 / 640, -92097.0 / 339200,
-                           187.0 / 2100,   1.0 / 40};
 
 class ClosedLoop {
  public:
@@ -78,20 +66,9 @@ class ClosedLoop {
   // One Dormand-Prince step; returns the 5th-order solution and the error
   // estimate.
   State Step(double t, const State& x, double h, State* error) const {
-    State k[7];
-    k[0] = Derivative(t, x);
-    for (int s = 1; s < 7; ++s) {
-      State xs = x;
-      for (int j = 0; j < s; ++j) xs += h * kA[s][j] * k[j];
-      k[s] = Derivative(t + kC[s] * h, xs);
-    }
-    State x5 = x, x4 = x;
-    for (int s = 0; s < 7; ++s) {
-      x5 += h * kB5[s] * k[s];
-      x4 += h * kB4[s] * k[s];
-    }
-    if (error) *error = x5 - x4;
-    return x5;
+    return systems::DormandPrinceStep(
+        [this](double time, const State& state) { return Derivative(time, state); }, t, x, h,
+        error);
   }
 
   StepSample Sample(double t, const State& x) const {
