@@ -10,6 +10,7 @@ marlo_add_library(marlo_gait
     gait_optimizer.cc
     gait_verifier.cc
     gait_spec.cc
+    yaml_spec_reader.cc
     gait_builder.cc
   PUBLIC_DEPS Eigen3::Eigen marlo_plants_rigid marlo_systems
   PRIVATE_DEPS nlohmann_json::nlohmann_json NLopt::nlopt yaml-cpp Threads::Threads)

@@ -26,13 +26,10 @@
 #include <vector>
 
 #include "gait/gait_optimizer.h"
+#include "gait/spec_error.h"
 
 namespace marlo::gait {
 
-class SpecError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct GridAxis {
   double min = 0, max = 0, step = 0;

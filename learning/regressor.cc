@@ -5,6 +5,8 @@
 
 #include "learning/bilinear_interpolator.h"
 #include "learning/linear_interpolator.h"
+#include "learning/mlp_regressor.h"
+#include "learning/svr_regressor.h"
 
 namespace marlo::learning {
 namespace {
@@ -125,9 +127,14 @@ std::unique_ptr<Regressor> Regressor::FromJson(const nlohmann::json& json,
                                   std::to_string(features.size()));
     }
     regressor = std::make_unique<BilinearInterpolator>(features[0], features[1], outputs);
+  } else if (kind == "svr_rbf") {
+    regressor = std::make_unique<SvrRegressor>(features, outputs);
+  } else if (kind == "mlp_tanh") {
+    regressor = std::make_unique<MlpRegressor>(features, outputs);
   } else {
     throw std::invalid_argument(source + ": unknown regressor kind '" + kind +
-                                "' (known: linear_interpolation, bilinear_interpolation)");
+                                "' (known: linear_interpolation, bilinear_interpolation, "
+                                "svr_rbf, mlp_tanh)");
   }
   regressor->feature_min_ = FromStd(Field<std::vector<double>>(json, "feature_min", source));
   regressor->feature_max_ = FromStd(Field<std::vector<double>>(json, "feature_max", source));

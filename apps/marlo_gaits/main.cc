@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
+#include "apps/common/gnuplot_figure.h"
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -273,14 +275,10 @@ int Show(const fs::path& lib_file, int index, const std::string& prefix_arg,
   std::printf("%s: %zu samples of gait %d (%s), verification %s\n", csv_file.c_str(),
               v.samples.size(), index, r.id.c_str(), v.passed ? "passed" : v.message.c_str());
 
-  // The figure: gnuplot, pngcairo if it has it.
+  // The figure: gnuplot.
   const fs::path png = prefix + ".png";
-  const fs::path png_temp = prefix + ".png.tmp";
-  const fs::path script = prefix + ".gp";
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 1200,1000 noenhanced\n"
-     << "set output '" << png_temp.string() << "'\n"
-     << "set datafile separator ','\nset key autotitle columnhead outside right\n"
+  gp << "set datafile separator ','\nset key autotitle columnhead outside right\n"
      << "set multiplot layout 3,1 title '" << r.id << "'\n"
      << "set ylabel 'joint angle (rad)'\nplot";
   for (int i = 0; i < 5; ++i) {
@@ -298,22 +296,11 @@ int Show(const fs::path& lib_file, int index, const std::string& prefix_arg,
      << "' using 1:22 with lines lw 2, '" << csv_file.string()
      << "' using 1:23 with lines lw 2, 300 dt 2 lc 'black' title 'min normal'\n"
      << "unset multiplot\n";
-  gait::WriteFileAtomically(script, gp.str());
-  std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
-  int rc = std::system(command.c_str());
-  if (rc != 0) {
-    // No cairo: fall back to libgd's png terminal.
-    std::string text = gp.str();
-    text.replace(text.find("pngcairo"), 8, "png");
-    gait::WriteFileAtomically(script, text);
-    rc = std::system(("gnuplot '" + script.string() + "'").c_str());
-  }
-  fs::remove(script);
-  if (rc != 0 || !fs::exists(png_temp)) {
-    std::fprintf(stderr, "gnuplot failed (exit %d); the CSV is written\n", rc);
+  const std::string failure = apps::RenderGnuplotFigure(png, 1200, 1000, gp.str());
+  if (!failure.empty()) {
+    std::fprintf(stderr, "%s; the CSV is written\n", failure.c_str());
     return 1;
   }
-  fs::rename(png_temp, png);
   std::printf("%s: figure\n", png.c_str());
   return 0;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "gait/bezier.h"
@@ -10,7 +9,7 @@
 #include "learning/bilinear_interpolator.h"
 #include "learning/interpolation_knots.h"
 #include "learning/linear_interpolator.h"
-#include "systems/framework/atomic_file.h"
+#include "learning/policy_file.h"
 
 namespace marlo::systems {
 namespace {
@@ -61,23 +60,7 @@ std::shared_ptr<const learning::Regressor> InterpolateGaitLibrary(
 
 std::shared_ptr<const learning::Regressor> LoadGaitPolicy(const std::filesystem::path& path) {
   if (path.extension() != ".json") return InterpolateGaitLibrary(path);
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(ReadFile(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
-  }
-  if (json.value("format", "") != "marlo-gait-policy") {
-    throw std::invalid_argument(path.string() + ": field 'format' must be \"marlo-gait-policy\"");
-  }
-  if (json.value("version", 0) != 1) {
-    throw std::invalid_argument(path.string() + ": field 'version' must be 1, got " +
-                                json.value("version", nlohmann::json(nullptr)).dump());
-  }
-  if (!json.contains("regressor")) {
-    throw std::invalid_argument(path.string() + ": field 'regressor' is missing");
-  }
-  return learning::Regressor::FromJson(json.at("regressor"), path.string());
+  return learning::ReadPolicyFile(path).regressor;
 }
 
 GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,

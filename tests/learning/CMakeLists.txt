@@ -1,3 +1,4 @@
 marlo_add_test(learning_test
-  SOURCES interpolator_test.cc
-  DEPS marlo_learning)
+  SOURCES interpolator_test.cc mlp_regressor_test.cc policy_file_test.cc
+          regression_metrics_test.cc svr_regressor_test.cc
+  DEPS marlo_learning marlo_gait)

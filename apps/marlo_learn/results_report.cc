@@ -1,0 +1,349 @@
+#include "apps/marlo_learn/results_report.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "apps/common/gnuplot_figure.h"
+#include "apps/marlo_learn/policy_test_report.h"
+#include "apps/marlo_sim/scenario.h"
+#include "apps/marlo_sim/scenario_runner.h"
+#include "systems/framework/atomic_file.h"
+
+namespace marlo::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+// Mean wall time of one Predict, microseconds.
+double PredictMicroseconds(const learning::Regressor& r, const Eigen::MatrixXd& features) {
+  Eigen::VectorXd out(r.num_outputs());
+  const int repeats = 20000;
+  double sink = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < repeats; ++i) {
+    const Eigen::Index row = i % features.rows();
+    r.Predict(features.row(row).transpose(), out);
+    sink += out[0];
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return sink == sink ? us / repeats : us / repeats;  // keeps the loop alive
+}
+
+struct Run {
+  std::string label;
+  sim::RunResult result;
+  // Downsampled (100 Hz) time, commanded and measured speed, forward hip velocity, x.
+  std::vector<std::array<double, 5>> trace;
+};
+
+int Column(const std::vector<std::string>& columns, const std::string& name) {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::runtime_error("the walking log has no column '" + name + "'");
+  return static_cast<int>(it - columns.begin());
+}
+
+Run Simulate(const std::string& label, const std::string& yaml, const fs::path& models,
+             const fs::path& out_dir) {
+  const sim::Scenario scenario = sim::ParseScenario(yaml, label, models, models);
+  sim::RunOptions options;
+  options.out_dir = out_dir;
+  options.render_diagram_png = false;
+  Run run{label, sim::RunScenario(scenario, options), {}};
+  const auto& cols = run.result.log_columns;
+  const int v_cmd = Column(cols, "v_cmd"), v_meas = Column(cols, "v_measured"),
+            v_hip = Column(cols, "v_hip"), x = Column(cols, "base_x");
+  const auto& log = run.result.log;
+  for (std::size_t i = 0; i < log.size(); i += 10) {
+    const auto& v = log.values[i];
+    run.trace.push_back({log.times[i], v[v_cmd], v[v_meas], v[v_hip], v[x]});
+  }
+  std::printf("  %-28s %s\n", label.c_str(), sim::SummaryToLine(run.result.summary).c_str());
+  std::fflush(stdout);
+  return run;
+}
+
+void WriteTraces(const fs::path& csv, const std::vector<Run>& runs) {
+  std::ostringstream out;
+  out << "run,time,v_cmd,v_measured,v_hip,x\n";
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    for (const auto& t : runs[r].trace) {
+      out << r << "," << t[0] << "," << t[1] << "," << t[2] << "," << t[3] << "," << t[4] << "\n";
+    }
+  }
+  systems::WriteFileAtomically(csv, out.str());
+}
+
+// Speed against time, one line per run and the command dashed.
+std::string SpeedFigure(const fs::path& png, const fs::path& csv, const std::vector<Run>& runs,
+                        const std::string& title, bool hip_velocity = false) {
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset key outside right\nset grid\n"
+     << "set title '" << title << "'\nset xlabel 't (s)'\nset ylabel 'speed (m/s)'\nplot";
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    gp << (r ? "," : "") << " '" << csv.string() << "' every ::1 using ($1==" << r
+       << "?$2:1/0):" << (hip_velocity ? 5 : 4) << " with lines lw 2 title '" << runs[r].label
+       << "'";
+  }
+  gp << ", '" << csv.string() << "' every ::1 using ($1==0?$2:1/0):3 with lines dt 2 lc 'black' "
+     << "title 'commanded'\n";
+  return RenderGnuplotFigure(png, 1100, 500, gp.str());
+}
+
+// After a push ending at t_end: the time until |v_measured - v_cmd| stays
+// below `band`, and the largest |v_measured - v_cmd| after the push.
+struct Recovery {
+  double settling_s = NAN;
+  double overshoot_mps = 0;
+};
+Recovery PushRecovery(const Run& run, double t_end, double band) {
+  Recovery r;
+  double last_outside = t_end;
+  bool any = false;
+  for (const auto& t : run.trace) {
+    if (t[0] < t_end) continue;
+    any = true;
+    const double error = std::abs(t[2] - t[1]);
+    r.overshoot_mps = std::max(r.overshoot_mps, error);
+    if (error >= band) last_outside = t[0];
+  }
+  if (any && !run.result.summary.fell) r.settling_s = last_outside - t_end;
+  return r;
+}
+
+// Mean and RMS of v_measured - v_cmd where x > x_from (on the slope).
+std::pair<double, double> SlopeSpeed(const Run& run, double x_from, double t_from) {
+  double sum = 0, sq = 0;
+  int n = 0;
+  for (const auto& t : run.trace) {
+    if (t[4] < x_from || t[0] < t_from) continue;
+    sum += t[2] - t[1];
+    sq += (t[2] - t[1]) * (t[2] - t[1]);
+    ++n;
+  }
+  if (n == 0) return {NAN, NAN};
+  return {sum / n, std::sqrt(sq / n)};
+}
+
+std::string RunRow(const Run& run) {
+  const auto& s = run.result.summary;
+  return "| " + run.label + " | " + (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") +
+         " | " + Fixed(s.distance_m, 1) + " | " + std::to_string(s.steps) + " | " +
+         Fixed(s.speed_rmse_mps, 3) + " | " + Fixed(s.max_motor_torque_nm, 2) + " |";
+}
+
+}  // namespace
+
+int WriteResultsReport(const ResultsReportOptions& options) {
+  const fs::path models = sim::DefaultModelsDir();
+  const fs::path test_library =
+      options.test_library.empty() ? models / "gaits/test_periodic.jsonl" : options.test_library;
+  const fs::path page_dir = options.out.parent_path().empty() ? "." : options.out.parent_path();
+  const fs::path images = page_dir / "images";
+  const fs::path work = options.work_dir.empty() ? page_dir / "../out/results" : options.work_dir;
+  fs::create_directories(images);
+  fs::create_directories(work);
+
+  std::vector<fs::path> policy_files;
+  for (const auto& entry : fs::directory_iterator(options.policies_dir)) {
+    if (entry.path().extension() == ".json") policy_files.push_back(entry.path());
+  }
+  std::sort(policy_files.begin(), policy_files.end());
+  if (policy_files.empty()) {
+    std::fprintf(stderr, "marlo-learn report: no policy files (.json) in %s\n",
+                 options.policies_dir.c_str());
+    return 1;
+  }
+  std::ostringstream md;
+  md << "# Results: learned gait policies against the paper\n\n"
+     << "Written by `marlo-learn report" << (options.quick ? " --quick" : "")
+     << "` (apps/marlo_learn/results_report.cc) from the policies in `"
+     << options.policies_dir.string() << "` and the testing library `"
+     << test_library.filename().string()
+     << "`; the planar Simbody plant runs every simulation. How the policies are built: "
+        "docs/learning.md.\n\n";
+  if (options.quick) md << "**Quick run: shortened simulations, not the reported figures.**\n\n";
+
+  // 1. Fitting quality on the testing set.
+  std::printf("testing %zu policies on %s\n", policy_files.size(), test_library.c_str());
+  md << "## 1. Fit on the testing set (the paper's Section VII-A, Fig. 6)\n\n"
+     << "Held out: testing gaits whose features are not a training gait's (the training grid "
+        "is a subset of the testing grid). R^2 and RMSE per alpha element over those, in "
+        "degrees; q^d RMSE over a step (101 phase samples) per joint, largest over the held-out "
+        "gaits. The paper's speed policy: lowest R^2 0.9, largest RMSE 0.5 deg, largest q^d "
+        "RMSE 0.4 deg; the goal here: R^2 >= 0.99 and RMSE <= 0.2 deg.\n\n"
+     << "| policy | method | features | training gaits | testing gaits (held out) | lowest R^2 "
+        "| largest RMSE (deg) | largest q^d RMSE (deg) | evaluation (us) | fit (s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::map<std::string, fs::path> policy_by_name;
+  for (const fs::path& file : policy_files) {
+    PolicyTestOptions t;
+    t.policy = file;
+    t.data = test_library;
+    t.out_prefix = images / (file.stem().string() + "_test");
+    const PolicyTestResult r = TestPolicy(t);
+    const auto& e = r.evaluation;
+    policy_by_name[file.stem().string()] = file;
+    std::string features;
+    for (const auto& f : r.policy.regressor->feature_names()) {
+      features += (features.empty() ? "" : ", ") + f;
+    }
+    const double us = PredictMicroseconds(*r.policy.regressor, e.data.features);
+    md << "| " << file.stem().string() << " | " << r.policy.regressor->kind() << " | " << features
+       << " | " << r.policy.training_features.rows() << " | " << e.data.features.rows() << " ("
+       << e.held_out_count << ") | " << Fixed(e.metrics.min_r2, 4) << " | "
+       << Fixed(e.metrics.max_rmse, 3) << " | " << Fixed(e.max_qd_rmse_deg, 3) << " | "
+       << Fixed(us, 2) << " | " << Fixed(r.policy.fit_seconds, 2) << " |\n";
+    std::printf("  %s\n", r.summary_json.c_str());
+  }
+  md << "\nEvaluation cost: mean wall time of one `Predict` on this machine (the benchmark "
+        "`bench/learning` measures it properly). Figures: `images/<policy>_test.png` (each "
+        "alpha element against the first feature), data in `images/<policy>_test_*.csv`.\n\n";
+  for (const fs::path& file : policy_files) {
+    md << "![" << file.stem().string() << "](images/" << file.stem().string() << "_test.png)\n";
+  }
+  md << "\n";
+
+  auto policy = [&](const std::string& name) -> fs::path {
+    const auto it = policy_by_name.find(name);
+    return it == policy_by_name.end() ? fs::path() : fs::absolute(it->second);
+  };
+  const std::vector<std::string> speed_policies = {"speed_li", "speed_svr", "speed_nn"};
+
+  // 2. Speed tracking.
+  const double segment = options.quick ? 3.0 : 6.0;
+  const std::vector<double> profile = {0.0, 0.4, 0.8, 0.4, 0.0};
+  std::printf("speed tracking\n");
+  std::vector<Run> tracking;
+  for (const auto& name : speed_policies) {
+    if (policy(name).empty()) continue;
+    std::ostringstream yaml;
+    yaml << "description: speed tracking with " << name
+         << "\nplant: planar\nduration: " << segment * static_cast<double>(profile.size())
+         << "\nterrain_file: terrains/flat.yaml\nspeed_profile:\n";
+    for (std::size_t k = 0; k < profile.size(); ++k) {
+      yaml << "  - {start: " << segment * static_cast<double>(k) << ", speed: " << profile[k]
+           << "}\n";
+    }
+    yaml << "policy: " << policy(name).string() << "\n";
+    tracking.push_back(Simulate(name, yaml.str(), models, work / ("tracking_" + name)));
+  }
+  md << "## 2. Speed tracking (Fig. 7)\n\n"
+     << "Commanded 0, 0.4, 0.8, 0.4, 0 m/s, " << Fixed(segment, 0)
+     << " s each, flat ground; the speed RMSE counts each segment after its first 3 s "
+        "(v_measured: the average speed of the last step).\n\n"
+     << "| policy | fell | distance (m) | steps | speed RMSE (m/s) | max torque (N m) |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& run : tracking) md << RunRow(run) << "\n";
+  if (!tracking.empty()) {
+    WriteTraces(work / "tracking.csv", tracking);
+    const std::string failure =
+        SpeedFigure(images / "results_speed_tracking.png", work / "tracking.csv", tracking,
+                    "speed tracking, one profile, three speed policies");
+    if (failure.empty()) md << "\n![speed tracking](images/results_speed_tracking.png)\n";
+  }
+  md << "\n";
+
+  // 3. Pushes.
+  const double push_start = options.quick ? 4.0 : 6.0, push_duration = 0.35;
+  const double push_run = options.quick ? 8.0 : 15.0;
+  std::printf("pushes\n");
+  std::vector<Run> pushes;
+  std::vector<Recovery> recoveries;
+  for (const auto& name :
+       {std::string("speed_li"), std::string("speed_nn"), std::string("terrain_bili")}) {
+    if (policy(name).empty()) continue;
+    for (double force : {200.0, -200.0}) {
+      std::ostringstream yaml;
+      yaml << "description: push " << force << " N with " << name
+           << "\nplant: planar\nduration: " << push_run
+           << "\nterrain_file: terrains/flat.yaml\nspeed: 0.5\npushes:\n  - {start: " << push_start
+           << ", duration: " << push_duration << ", force: [" << force
+           << ", 0, 0]}\npolicy: " << policy(name).string() << "\n";
+      const std::string label = name + (force > 0 ? " forward" : " backward");
+      pushes.push_back(Simulate(label, yaml.str(), models,
+                                work / ("push_" + name + (force > 0 ? "_forward" : "_backward"))));
+      recoveries.push_back(PushRecovery(pushes.back(), push_start + push_duration, 0.1));
+    }
+  }
+  md << "## 3. A 200 N push for 0.35 s at 0.5 m/s (Fig. 9)\n\n"
+     << "Settling time: from the push's end until the last-step speed stays within 0.1 m/s of "
+        "the command; overshoot: its largest error after the push. The paper compares the "
+        "transition policy with the speed policy; no transition library exists yet "
+        "(docs/gait-design.md), so the speed and terrain policies are compared here.\n\n"
+     << "| run | fell | settling (s) | overshoot (m/s) | max torque (N m) |\n"
+     << "|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < pushes.size(); ++i) {
+    const auto& s = pushes[i].result.summary;
+    md << "| " << pushes[i].label << " | "
+       << (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") << " | "
+       << Fixed(recoveries[i].settling_s, 2) << " | " << Fixed(recoveries[i].overshoot_mps, 3)
+       << " | " << Fixed(s.max_motor_torque_nm, 2) << " |\n";
+  }
+  if (!pushes.empty()) {
+    WriteTraces(work / "pushes.csv", pushes);
+    if (SpeedFigure(images / "results_push.png", work / "pushes.csv", pushes,
+                    "200 N, 0.35 s push at 0.5 m/s", false)
+            .empty()) {
+      md << "\n![pushes](images/results_push.png)\n";
+    }
+  }
+  md << "\n";
+
+  // 4. Slopes.
+  std::printf("slopes\n");
+  std::vector<Run> slopes;
+  std::vector<std::pair<double, double>> slope_speed;
+  const double slope_run = options.quick ? 8.0 : 20.0;
+  for (const auto& name : {std::string("speed_li"), std::string("terrain_bili")}) {
+    if (policy(name).empty()) continue;
+    for (const std::string terrain : {"slope_up10", "slope_down10"}) {
+      std::ostringstream yaml;
+      yaml << "description: " << terrain << " with " << name
+           << "\nplant: planar\nduration: " << slope_run << "\nterrain_file: terrains/" << terrain
+           << ".yaml\nspeed: 0.5\npolicy: " << policy(name).string() << "\n";
+      slopes.push_back(Simulate(name + " " + terrain, yaml.str(), models,
+                                work / ("slope_" + name + "_" + terrain)));
+      slope_speed.push_back(SlopeSpeed(slopes.back(), 2.5, 3.0));
+    }
+  }
+  md << "## 4. +-10 deg slopes at 0.5 m/s (Fig. 10)\n\n"
+     << "Level for the first 2 m, then 10 deg up or down. Speed error: v_measured - 0.5 m/s "
+        "once the torso is 0.5 m onto the slope.\n\n"
+     << "| run | fell | distance (m) | mean speed error (m/s) | speed RMS error (m/s) |\n"
+     << "|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < slopes.size(); ++i) {
+    const auto& s = slopes[i].result.summary;
+    md << "| " << slopes[i].label << " | "
+       << (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") << " | "
+       << Fixed(s.distance_m, 1) << " | " << Fixed(slope_speed[i].first, 3) << " | "
+       << Fixed(slope_speed[i].second, 3) << " |\n";
+  }
+  if (!slopes.empty()) {
+    WriteTraces(work / "slopes.csv", slopes);
+    if (SpeedFigure(images / "results_slopes.png", work / "slopes.csv", slopes,
+                    "10 deg slopes at 0.5 m/s", false)
+            .empty()) {
+      md << "\n![slopes](images/results_slopes.png)\n";
+    }
+  }
+  md << "\n## 5. Recovery from initial-state perturbations (Fig. 8)\n\n"
+     << "Needs the transition library (three-step optimizations from perturbed states), which "
+        "is not built yet; see docs/gait-design.md.\n";
+  systems::WriteFileAtomically(options.out, md.str());
+  std::printf("%s: written\n", options.out.c_str());
+  return 0;
+}
+
+}  // namespace marlo::apps

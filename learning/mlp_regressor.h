@@ -1,0 +1,67 @@
+#pragma once
+// A multilayer perceptron: tanh hidden layers, a linear output layer, inputs
+// and outputs mapped to [-1, 1] (MATLAB's mapminmax), trained by
+// Levenberg-Marquardt on the sum of squared errors as MATLAB's trainlm does,
+// through Eigen's unsupported LevenbergMarquardt module with an analytic
+// Jacobian (back-propagation of every output). A seeded part of the training
+// data is held out for early stopping: training stops after
+// `max_validation_failures` steps without a better validation error and
+// keeps the best weights seen. Several seeded restarts, the best validation
+// error wins. All randomness comes from `seed`: a fit is reproducible.
+
+#include <cstdint>
+#include <vector>
+
+#include "learning/column_scaling.h"
+#include "learning/regressor.h"
+
+namespace marlo::learning {
+
+struct MlpOptions {
+  std::vector<int> hidden = {10};  // neurons per hidden layer
+  int max_iterations = 500;        // LM steps per restart
+  double validation_fraction = 0.15;
+  int max_validation_failures = 6;
+  int restarts = 4;
+  std::uint32_t seed = 1;
+};
+
+class MlpRegressor final : public Regressor {
+ public:
+  MlpRegressor(std::vector<std::string> feature_names, std::vector<std::string> output_names,
+               MlpOptions options = {});
+  std::string kind() const override { return "mlp_tanh"; }
+  void Fit(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs) override;
+  void Predict(const Eigen::Ref<const Eigen::VectorXd>& feature,
+               Eigen::Ref<Eigen::VectorXd> output) const override;
+  using Regressor::Predict;
+
+  // Layer sizes from inputs to outputs, e.g. {2, 10, 30}.
+  std::vector<int> layer_sizes() const;
+  int num_parameters() const;
+  // What the best restart reached (normalized units, mean over outputs).
+  struct TrainingReport {
+    double training_mse = 0, validation_mse = 0;
+    int iterations = 0, restart = 0;
+  };
+  const TrainingReport& training_report() const { return report_; }
+
+  // Network output (normalized units) for normalized inputs, one sample per
+  // column; the Jacobian of those outputs by the parameters when `jacobian`
+  // is not null (rows: sample-major, output-minor). Public for the trainer
+  // and tests of the analytic Jacobian.
+  Eigen::MatrixXd Forward(const Eigen::VectorXd& parameters, const Eigen::MatrixXd& inputs,
+                          Eigen::MatrixXd* jacobian = nullptr) const;
+  const Eigen::VectorXd& parameters() const { return parameters_; }
+
+ private:
+  nlohmann::json ModelToJson() const override;
+  void ModelFromJson(const nlohmann::json& model, const std::string& source) override;
+
+  MlpOptions options_;
+  ColumnScaling input_scaling_, output_scaling_;
+  Eigen::VectorXd parameters_;  // per layer: W (row-major, out x in), then b
+  TrainingReport report_;
+};
+
+}  // namespace marlo::learning

@@ -1,0 +1,142 @@
+#include "learning/policy_file.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "learning/bilinear_interpolator.h"
+#include "learning/linear_interpolator.h"
+#include "systems/framework/atomic_file.h"
+
+namespace marlo::learning {
+namespace {
+
+std::vector<std::string> AlphaNameList() {
+  const auto names = gait::AlphaNames();
+  return {names.begin(), names.end()};
+}
+
+std::unique_ptr<Regressor> MakeRegressor(const PolicySpec& spec) {
+  const auto& f = spec.features;
+  if (spec.method == "linear_interpolation") {
+    return std::make_unique<LinearInterpolator>(f.at(0), AlphaNameList());
+  }
+  if (spec.method == "bilinear_interpolation") {
+    return std::make_unique<BilinearInterpolator>(f.at(0), f.at(1), AlphaNameList());
+  }
+  if (spec.method == "svr_rbf") return std::make_unique<SvrRegressor>(f, AlphaNameList(), spec.svr);
+  if (spec.method == "mlp_tanh")
+    return std::make_unique<MlpRegressor>(f, AlphaNameList(), spec.mlp);
+  throw std::invalid_argument(spec.source.string() + ": unknown method '" + spec.method + "'");
+}
+
+}  // namespace
+
+PolicyFile TrainPolicy(const PolicySpec& spec) {
+  const PolicyData data = SelectPolicyData(spec.libraries, spec.features, spec.filter);
+  PolicyFile policy;
+  policy.name = spec.name;
+  policy.method = spec.method;
+  policy.spec = spec.source;
+  for (const auto& l : spec.libraries) policy.libraries.push_back(l.string());
+  policy.filter = spec.filter;
+  policy.training_features = data.features;
+  auto regressor = MakeRegressor(spec);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    regressor->Fit(data.features, data.alpha);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(spec.source.string() + ": fitting '" + spec.name +
+                                "' failed: " + e.what());
+  }
+  policy.fit_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  policy.regressor = std::move(regressor);
+  return policy;
+}
+
+void WritePolicyFile(const std::filesystem::path& path, const PolicyFile& p) {
+  if (!p.regressor) throw std::invalid_argument(path.string() + ": no regressor to write");
+  nlohmann::json kinds = nlohmann::json::array();
+  for (auto k : p.filter.kinds) kinds.push_back(std::string(gait::ToString(k)));
+  nlohmann::json features = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < p.training_features.rows(); ++i) {
+    features.push_back(std::vector<double>(p.training_features.cols()));
+    for (Eigen::Index j = 0; j < p.training_features.cols(); ++j) {
+      features.back()[j] = p.training_features(i, j);
+    }
+  }
+  const nlohmann::json json = {
+      {"format", "marlo-gait-policy"},
+      {"version", kPolicyFileVersion},
+      {"name", p.name},
+      {"method", p.method},
+      {"training",
+       {{"spec", p.spec.string()},
+        {"libraries", p.libraries},
+        {"kinds", kinds},
+        {"terrain_height",
+         p.filter.terrain_height ? nlohmann::json(*p.filter.terrain_height) : nlohmann::json()},
+        {"samples", p.training_features.rows()},
+        {"features", features},
+        {"fit_seconds", p.fit_seconds}}},
+      {"regressor", p.regressor->ToJson()}};
+  systems::WriteFileAtomically(path, json.dump(1) + "\n");
+}
+
+PolicyFile ReadPolicyFile(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(systems::ReadFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(where + ": not valid JSON: " + e.what());
+  }
+  if (!json.is_object() || json.value("format", "") != "marlo-gait-policy") {
+    throw std::invalid_argument(where + ": field 'format' must be \"marlo-gait-policy\"");
+  }
+  if (json.value("version", 0) != kPolicyFileVersion) {
+    throw std::invalid_argument(where + ": field 'version' must be " +
+                                std::to_string(kPolicyFileVersion) + ", got " +
+                                json.value("version", nlohmann::json(nullptr)).dump());
+  }
+  if (!json.contains("regressor")) {
+    throw std::invalid_argument(where + ": field 'regressor' is missing");
+  }
+  PolicyFile p;
+  p.regressor = Regressor::FromJson(json.at("regressor"), where);
+  p.name = json.value("name", "");
+  p.method = json.value("method", p.regressor->kind());
+  if (json.contains("training")) {
+    try {
+      const auto& t = json.at("training");
+      p.spec = t.value("spec", "");
+      p.libraries = t.value("libraries", std::vector<std::string>{});
+      p.filter.kinds.clear();
+      for (const auto& k : t.value("kinds", std::vector<std::string>{"periodic"})) {
+        p.filter.kinds.push_back(gait::GaitKindFromString(k));
+      }
+      if (t.contains("terrain_height") && !t.at("terrain_height").is_null()) {
+        p.filter.terrain_height = t.at("terrain_height").get<double>();
+      }
+      const auto rows = t.value("features", std::vector<std::vector<double>>{});
+      p.training_features.resize(static_cast<Eigen::Index>(rows.size()),
+                                 p.regressor->num_features());
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (static_cast<int>(rows[i].size()) != p.regressor->num_features()) {
+          throw std::invalid_argument("a row of training.features has the wrong size");
+        }
+        for (int j = 0; j < p.regressor->num_features(); ++j) {
+          p.training_features(static_cast<Eigen::Index>(i), j) =
+              rows[i][static_cast<std::size_t>(j)];
+        }
+      }
+      p.fit_seconds = t.value("fit_seconds", 0.0);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(where + ": field 'training': " + e.what());
+    }
+  }
+  return p;
+}
+
+}  // namespace marlo::learning

@@ -1,0 +1,112 @@
+#include "learning/mlp_regressor.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "learning/regression_metrics.h"
+
+namespace marlo::learning {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// Three outputs of two features on a grid, like alpha over (v, h).
+void Grid(int nv, int nh, Eigen::MatrixXd* x, Eigen::MatrixXd* y) {
+  x->resize(nv * nh, 2);
+  y->resize(nv * nh, 3);
+  int r = 0;
+  for (int i = 0; i < nv; ++i) {
+    for (int j = 0; j < nh; ++j) {
+      const double v = -1.2 + 2.4 * i / (nv - 1), h = -0.1 + 0.2 * j / (nh - 1);
+      x->row(r) << v, h;
+      y->row(r++) << 0.3 * std::sin(1.5 * v) + h, 0.2 * v * h - 0.1 * v * v, 0.6 + 0 * v;
+    }
+  }
+}
+
+TEST(MlpRegressorTest, AnalyticJacobianMatchesFiniteDifferences) {
+  MlpOptions o;
+  o.hidden = {4, 3};
+  MlpRegressor net({"a", "b"}, {"y0", "y1"}, o);
+  ASSERT_EQ(net.num_parameters(), 4 * 3 + 3 * 5 + 2 * 4);
+  Eigen::VectorXd p = Eigen::VectorXd::LinSpaced(net.num_parameters(), -0.9, 0.8);
+  for (int k = 0; k < p.size(); k += 2) p[k] = -p[k] * 0.7;
+  Eigen::MatrixXd inputs(2, 3);
+  inputs << 0.3, -0.5, 0.9, -0.2, 0.4, 0.1;
+  Eigen::MatrixXd jacobian;
+  const Eigen::MatrixXd out = net.Forward(p, inputs, &jacobian);
+  ASSERT_EQ(jacobian.rows(), 6);
+  ASSERT_EQ(jacobian.cols(), p.size());
+  const double h = 1e-6;
+  double worst = 0;
+  for (Eigen::Index k = 0; k < p.size(); ++k) {
+    Eigen::VectorXd up = p, down = p;
+    up[k] += h;
+    down[k] -= h;
+    const Eigen::MatrixXd d = (net.Forward(up, inputs) - net.Forward(down, inputs)) / (2 * h);
+    const Eigen::VectorXd column = Eigen::Map<const Eigen::VectorXd>(d.data(), d.size());
+    worst = std::max(worst, (column - jacobian.col(k)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-8);
+}
+
+TEST(MlpRegressorTest, LearnsASmoothMapAndGeneralizesToAFinerGrid) {
+  Eigen::MatrixXd x, y, xt, yt;
+  Grid(13, 5, &x, &y);
+  Grid(25, 11, &xt, &yt);
+  MlpRegressor net({"v", "h"}, {"a", "b", "c"});
+  net.Fit(x, y);
+  Eigen::MatrixXd predicted(xt.rows(), 3);
+  for (Eigen::Index i = 0; i < xt.rows(); ++i) {
+    predicted.row(i) = net.Predict(Eigen::VectorXd(xt.row(i).transpose())).transpose();
+  }
+  const RegressionMetrics m = EvaluateRegression(yt, predicted);
+  EXPECT_GT(m.min_r2, 0.999);
+  EXPECT_LT(m.max_rmse, 3e-3);
+  EXPECT_EQ(m.constant_outputs, 1);  // the third output
+  EXPECT_LT(m.rmse[2], 1e-6);        // a constant output stays constant
+  EXPECT_GT(net.training_report().iterations, 0);
+}
+
+TEST(MlpRegressorTest, FitIsReproducibleAndReloadsBitIdentical) {
+  Eigen::MatrixXd x, y;
+  Grid(7, 3, &x, &y);
+  MlpOptions o;
+  o.hidden = {5};
+  o.restarts = 2;
+  MlpRegressor a({"v", "h"}, {"a", "b", "c"}, o), b({"v", "h"}, {"a", "b", "c"}, o);
+  a.Fit(x, y);
+  b.Fit(x, y);
+  EXPECT_EQ(a.parameters(), b.parameters());
+  const auto reloaded = Regressor::FromJson(nlohmann::json::parse(a.ToJson().dump()), "nn.json");
+  const Eigen::Vector2d f(0.37, -0.03);
+  EXPECT_EQ(a.Predict(f), reloaded->Predict(f));
+}
+
+TEST(MlpRegressorTest, RefusesAModelOfTheWrongSize) {
+  Eigen::MatrixXd x, y;
+  Grid(7, 3, &x, &y);
+  MlpOptions o;
+  o.hidden = {3};
+  o.restarts = 1;
+  MlpRegressor net({"v", "h"}, {"a", "b", "c"}, o);
+  net.Fit(x, y);
+  nlohmann::json json = net.ToJson();
+  json["model"]["hidden"] = {4};
+  EXPECT_THAT([&] { Regressor::FromJson(json, "nn.json"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "nn.json: mlp_tanh model: parameters has 21 values, the layers need 27")));
+  json = net.ToJson();
+  json["model"]["activation"] = "relu";
+  EXPECT_THAT([&] { Regressor::FromJson(json, "nn.json"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("activation must be \"tanh\"")));
+  EXPECT_THAT([] { MlpRegressor({"v"}, {"a"}, MlpOptions{.hidden = {0}}); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("a hidden layer has no neurons")));
+}
+
+}  // namespace
+}  // namespace marlo::learning

@@ -1,0 +1,119 @@
+#include "learning/policy_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "gait/spec_error.h"
+#include "learning/policy_dataset.h"
+#include "learning/policy_spec.h"
+
+namespace marlo::learning {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+class PolicyFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(MARLO_BINARY_DIR) / "test_tmp" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  fs::path Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  fs::path library() const {
+    return fs::path(MARLO_SOURCE_DIR) / "models/gaits/train_periodic.jsonl";
+  }
+  fs::path dir_;
+};
+
+TEST_F(PolicyFileTest, TrainsFromTheShippedLibraryAndRoundTrips) {
+  const fs::path spec_file = Write("speed.yaml",
+                                   "name: speed_li\n"
+                                   "method: linear_interpolation\n"
+                                   "features: [commanded_speed]\n"
+                                   "training:\n"
+                                   "  libraries: [" +
+                                       library().string() +
+                                       "]\n"
+                                       "  kinds: [periodic]\n"
+                                       "  terrain_height: 0.0\n");
+  const PolicySpec spec = LoadPolicySpec(spec_file);
+  const PolicyFile policy = TrainPolicy(spec);
+  EXPECT_EQ(policy.training_features.rows(), 13);  // -1.2 .. 1.2 by 0.2 at h = 0
+  const PolicyData data = SelectPolicyData(spec.libraries, spec.features, spec.filter);
+  // Interpolation reproduces its knots.
+  for (Eigen::Index i = 0; i < data.features.rows(); ++i) {
+    EXPECT_EQ(policy.regressor->Predict(Eigen::VectorXd(data.features.row(i).transpose())),
+              Eigen::VectorXd(data.alpha.row(i).transpose()));
+  }
+  WritePolicyFile(dir_ / "speed.json", policy);
+  const PolicyFile reloaded = ReadPolicyFile(dir_ / "speed.json");
+  EXPECT_EQ(reloaded.name, "speed_li");
+  EXPECT_EQ(reloaded.training_features, policy.training_features);
+  ASSERT_TRUE(reloaded.filter.terrain_height.has_value());
+  const Eigen::VectorXd f = Eigen::VectorXd::Constant(1, 0.37);
+  EXPECT_EQ(reloaded.regressor->Predict(f), policy.regressor->Predict(f));
+}
+
+TEST_F(PolicyFileTest, RefusesAnotherFormatOrVersion) {
+  EXPECT_THAT([&] { ReadPolicyFile(Write("a.json", R"({"format": "x"})")); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("a.json: field 'format' must be \"marlo-gait-policy\"")));
+  EXPECT_THAT(
+      [&] { ReadPolicyFile(Write("b.json", R"({"format": "marlo-gait-policy", "version": 7})")); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("b.json: field 'version' must be 1, got 7")));
+  EXPECT_THAT([&] { ReadPolicyFile(Write("c.json", "{not json")); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("c.json: not valid JSON")));
+  EXPECT_THAT(
+      [&] {
+        ReadPolicyFile(Write("d.json", R"({"format": "marlo-gait-policy", "version": 1,
+          "regressor": {"kind": "random_forest", "features": ["v"], "outputs": ["a"]}})"));
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("unknown regressor kind 'random_forest'")));
+}
+
+TEST_F(PolicyFileTest, SpecErrorsNameTheKey) {
+  const std::string good_training = "training: {libraries: [" + library().string() + "]}\n";
+  auto error = [&](const std::string& text) {
+    try {
+      LoadPolicySpec(Write("s.yaml", text));
+    } catch (const gait::SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n" + good_training +
+                    "colour: red\n"),
+              HasSubstr("s.yaml: 'colour': unknown key"));
+  EXPECT_THAT(error("name: a\nmethod: forest\nfeatures: [commanded_speed]\n" + good_training),
+              HasSubstr("'method': expected linear_interpolation"));
+  EXPECT_THAT(error("name: a\nmethod: svr_rbf\nfeatures: [speed]\n" + good_training),
+              HasSubstr("'features[0]': unknown feature 'speed'"));
+  EXPECT_THAT(error("name: a\nmethod: bilinear_interpolation\nfeatures: [commanded_speed]\n" +
+                    good_training),
+              HasSubstr("'features': bilinear_interpolation takes exactly two features"));
+  EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n" + good_training +
+                    "mlp: {hidden: [10, 2.5]}\n"),
+              HasSubstr("'mlp.hidden': expected whole numbers"));
+  EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n"
+                    "training: {libraries: [x.jsonl], kinds: [periodic, sideways]}\n"),
+              HasSubstr("'training.kinds[1]'"));
+  // A library that is not there: the training names the file.
+  const PolicySpec spec =
+      LoadPolicySpec(Write("m.yaml",
+                           "name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n"
+                           "training: {libraries: [missing.jsonl]}\n"));
+  EXPECT_THAT([&] { TrainPolicy(spec); }, ThrowsMessage<std::runtime_error>(HasSubstr("missing")));
+}
+
+}  // namespace
+}  // namespace marlo::learning
