@@ -1,5 +1,7 @@
 #include "diagrams/walking_log_vector.h"
 
+#include <limits>
+
 #include "diagrams/walking_simulation.h"
 #include "plants/simbody/marlo_multibody.h"
 #include "systems/estimators/control_state.h"
@@ -22,31 +24,41 @@ std::vector<std::string> WalkingLogColumns() {
 WalkingLogVector::WalkingLogVector(std::shared_ptr<const plants::Terrain> terrain,
                                    double step_duration, std::string name)
     : LeafSystem(std::move(name)), terrain_(std::move(terrain)), step_duration_(step_duration) {
-  DeclareAbstractInputPort<plants::MarloGroundTruth>("ground_truth");
+  DeclareAbstractInputPort<plants::MarloGroundTruth>("ground_truth", /*optional=*/true);
   DeclareAbstractInputPort<systems::ControlState>("control_state");
   DeclareVectorInputPort("motor_torque", systems::kNumMotors);
   DeclareAbstractInputPort<systems::OperatorCommand>("command");
-  DeclareVectorInputPort("push", 3);
+  DeclareVectorInputPort("push", 3, {{}, /*optional=*/true});
   DeclareVectorOutputPort("row", static_cast<int>(WalkingLogColumns().size()),
                           &WalkingLogVector::CalcRow, systems::DirectFeedthrough::All(),
                           WalkingLogColumns());
 }
 
 void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd* row) const {
-  const auto& truth = GetInputPort("ground_truth").Eval<plants::MarloGroundTruth>(context);
   const auto& state = GetInputPort("control_state").Eval<systems::ControlState>(context);
   const Eigen::VectorXd& torque = GetInputPort("motor_torque").Eval(context);
   const auto& command = GetInputPort("command").Eval<systems::OperatorCommand>(context);
-  const Eigen::VectorXd& push = GetInputPort("push").Eval(context);
-  const plants::MarloPose& pose = truth.pose;
+  const systems::InputPort& push_port = GetInputPort("push");
+  const Eigen::Vector3d push = push_port.HasValue(context)
+                                   ? Eigen::Vector3d(push_port.Eval(context))
+                                   : Eigen::Vector3d::Zero();
+  const systems::InputPort& truth_port = GetInputPort("ground_truth");
+  const plants::MarloPose* pose = truth_port.HasValue(context)
+                                      ? &truth_port.Eval<plants::MarloGroundTruth>(context).pose
+                                      : nullptr;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   int i = 0;
-  for (int k = 0; k < 3; ++k) (*row)[i++] = pose.torso_position[k];
-  (*row)[i++] = pose.torso_orientation.w();
-  (*row)[i++] = pose.torso_orientation.x();
-  (*row)[i++] = pose.torso_orientation.y();
-  (*row)[i++] = pose.torso_orientation.z();
-  for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = pose.motor_angle[m];
-  for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = pose.motor_rate[m];
+  for (int k = 0; k < 3; ++k) (*row)[i++] = pose ? pose->torso_position[k] : nan;
+  (*row)[i++] = pose ? pose->torso_orientation.w() : nan;
+  (*row)[i++] = pose ? pose->torso_orientation.x() : nan;
+  (*row)[i++] = pose ? pose->torso_orientation.y() : nan;
+  (*row)[i++] = pose ? pose->torso_orientation.z() : nan;
+  for (int m = 0; m < systems::kNumMotors; ++m) {
+    (*row)[i++] = pose ? pose->motor_angle[m] : state.motor_position[m];
+  }
+  for (int m = 0; m < systems::kNumMotors; ++m) {
+    (*row)[i++] = pose ? pose->motor_rate[m] : state.motor_velocity[m];
+  }
   for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = torque[m];
   (*row)[i++] = state.q[0];
   (*row)[i++] = state.dq[0];
@@ -55,9 +67,9 @@ void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd*
   (*row)[i++] = static_cast<double>(state.step_index);
   (*row)[i++] = command.target_speed;
   (*row)[i++] = state.previous_step_speed;
-  (*row)[i++] = pose.torso_linear_velocity.x();
+  (*row)[i++] = pose ? pose->torso_linear_velocity.x() : nan;
   for (int k = 0; k < 3; ++k) (*row)[i++] = push[k];
-  (*row)[i++] = terrain_->Height(pose.torso_position.x(), pose.torso_position.y());
+  (*row)[i++] = pose ? terrain_->Height(pose->torso_position.x(), pose->torso_position.y()) : nan;
 }
 
 }  // namespace marlo::diagrams

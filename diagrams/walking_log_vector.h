@@ -10,6 +10,11 @@
 //   motor_torque [6] -----------------> | WalkingLogVector | --> row [WalkingLogColumns().size()]
 //   command (OperatorCommand) --------> |                  |
 //   push [3] -------------------------> +------------------+
+//
+// ground_truth and push are optional: the hardware diagram has neither (the
+// robot's pose is not measured, pushes are not known). Without ground truth
+// the base pose, v_hip and terrain_under_torso are NaN and q_/dq_ are the
+// encoder angles and rates of the controller's estimate; without push, 0.
 
 #include <memory>
 

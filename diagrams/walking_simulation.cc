@@ -130,4 +130,14 @@ WalkingSimulation MakeWalkingSimulation(const WalkingSimulationConfig& config) {
   return sim;
 }
 
+plants::MarloPose InitialWalkingPose(const WalkingSimulationConfig& config) {
+  if (config.speed_profile.empty()) {
+    throw std::invalid_argument(
+        "WalkingSimulationConfig: speed_profile needs at least one segment");
+  }
+  return InitialPose(plants::LoadRobotDescription(config.controller.urdf), config.terrain,
+                     InitialStateLibrary(config), config.speed_profile.front().speed,
+                     config.controller.planar);
+}
+
 }  // namespace marlo::diagrams

@@ -73,4 +73,9 @@ struct WalkingSimulation {
 
 WalkingSimulation MakeWalkingSimulation(const WalkingSimulationConfig& config);
 
+// The pose a walk of `config` starts from (WalkingSimulation::initial_pose):
+// shared with the robot emulator, which starts its plant where the
+// simulation does. Throws naming the gait library when it has no gait.
+plants::MarloPose InitialWalkingPose(const WalkingSimulationConfig& config);
+
 }  // namespace marlo::diagrams

@@ -1,0 +1,212 @@
+#include "apps/marlo_hw/hardware_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "diagrams/walking_simulation.h"
+#include "systems/analysis/simulator.h"
+#include "systems/controllers/gait_supervisor.h"
+#include "systems/framework/atomic_file.h"
+#include "systems/framework/graphviz.h"
+
+namespace marlo::hw {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The nearest-rank percentile of `samples` (sorted here).
+double NearestRank(std::vector<double> samples, double p) {
+  std::sort(samples.begin(), samples.end());
+  const double rank = std::ceil(p * static_cast<double>(samples.size()));
+  const std::size_t i = static_cast<std::size_t>(std::max(1.0, rank)) - 1;
+  return samples[std::min(i, samples.size() - 1)];
+}
+
+std::string ModeName(systems::ControllerMode mode) {
+  switch (mode) {
+    case systems::ControllerMode::kWalk:
+      return "walk";
+    case systems::ControllerMode::kDamping:
+      return "damping";
+    case systems::ControllerMode::kZero:
+      return "zero";
+  }
+  return "unknown";
+}
+
+int Column(const std::vector<std::string>& columns, const std::string& name) {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::logic_error("the walking log has no column " + name);
+  return static_cast<int>(it - columns.begin());
+}
+
+}  // namespace
+
+HardwareRunResult RunHardware(const HardwareRunOptions& options) {
+  if (!(options.duration > 0) || !std::isfinite(options.duration)) {
+    throw std::invalid_argument("RunHardware: duration must be a finite number > 0 s, got " +
+                                std::to_string(options.duration));
+  }
+  const bool lockstep = options.config.hardware.clock == systems::HardwareClock::kLockStep;
+  diagrams::HardwareDiagram hw = diagrams::MakeHardwareDiagram(options.config);
+  HardwareRunResult result;
+  HardwareRunSummary& summary = result.summary;
+  summary.robot = options.config.hardware.robot;
+  summary.clock = lockstep ? "lock-step" : "real time";
+  const bool write = !options.out_dir.empty();
+  if (write) {
+    fs::create_directories(options.out_dir);
+    const fs::path dot = options.out_dir / "diagram.dot";
+    systems::WriteGraphviz(*hw.diagram, dot, {});
+    result.written.push_back(dot);
+  }
+
+  systems::Simulator simulator(*hw.diagram);
+  // Real time: the simulator's pacing is the controller's clock; lock-step:
+  // the robot's answers are.
+  simulator.set_target_realtime_rate(lockstep ? 0.0 : 1.0);
+  const std::atomic<bool>* interrupt = options.interrupt;
+  simulator.set_monitor([interrupt](const systems::Context&) {
+    if (interrupt != nullptr && interrupt->load()) {
+      return systems::MonitorStatus::Stop("interrupted");
+    }
+    return systems::MonitorStatus::Continue();
+  });
+  const systems::OutputPort& status_port = hw.diagram->GetOutputPort("hardware_status");
+  std::vector<double> tick_us, round_trip_us;
+  const auto wall_start = std::chrono::steady_clock::now();
+  try {
+    simulator.Initialize();
+    if (options.benchmark) {
+      const double period = options.config.controller.period;
+      const long ticks = std::lround(options.duration / period);
+      std::uint64_t answered = 0;
+      for (long k = 1; k <= ticks; ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        const auto advance = simulator.AdvanceTo(static_cast<double>(k) * period);
+        tick_us.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                .count());
+        const auto& status = status_port.Eval<systems::HardwareStatus>(simulator.get_context());
+        // One figure per answered command (in real time a tick may have none).
+        if (status.last_answered_command != answered && status.last_round_trip_s > 0) {
+          round_trip_us.push_back(1e6 * status.last_round_trip_s);
+          answered = status.last_answered_command;
+        }
+        if (advance.stopped_by_monitor) {
+          summary.error = advance.stop_reason;
+          break;
+        }
+      }
+    } else {
+      const auto advance = simulator.AdvanceTo(options.duration);
+      if (advance.stopped_by_monitor) summary.error = advance.stop_reason;
+    }
+  } catch (const std::exception& e) {
+    summary.error = e.what();
+  }
+  const systems::Context& context = simulator.get_context();
+  summary.duration_s = context.get_time();
+  if (summary.error == "interrupted") {
+    summary.error = "interrupted at t = " + std::to_string(summary.duration_s) + " s";
+  }
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.realtime_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
+  summary.hardware = status_port.Eval<systems::HardwareStatus>(context);
+  const auto& supervisor =
+      hw.diagram->GetOutputPort("supervisor_status").Eval<systems::SupervisorStatus>(context);
+  summary.supervisor_mode = ModeName(supervisor.mode);
+  summary.supervisor_reason = supervisor.reason;
+
+  const systems::Context& log_context = hw.diagram->GetSubsystemContext(*hw.log, context);
+  result.log = hw.log->GetLog(log_context);
+  const std::vector<std::string> columns = diagrams::WalkingLogColumns();
+  const int step = Column(columns, "step"), v = Column(columns, "v_measured");
+  const int tau = Column(columns, "tau_" + std::string(systems::kMotorNames[0]));
+  for (const Eigen::VectorXd& row : result.log.values) {
+    summary.steps = std::max(summary.steps, std::lround(row[step]));
+    summary.mean_speed_last_step_mps = row[v];
+    summary.max_motor_torque_nm = std::max(
+        summary.max_motor_torque_nm, row.segment(tau, systems::kNumMotors).cwiseAbs().maxCoeff());
+  }
+  if (!tick_us.empty()) {
+    summary.tick_p50_us = NearestRank(tick_us, 0.50);
+    summary.tick_p99_us = NearestRank(tick_us, 0.99);
+  }
+  if (!round_trip_us.empty()) {
+    summary.round_trip_p50_us = NearestRank(round_trip_us, 0.50);
+    summary.round_trip_p99_us = NearestRank(round_trip_us, 0.99);
+  }
+  if (write) {
+    const fs::path csv = options.out_dir / "log.csv";
+    hw.log->WriteCsv(log_context, csv);
+    result.written.push_back(csv);
+    const fs::path json = options.out_dir / "summary.json";
+    systems::WriteFileAtomically(json, HardwareSummaryToJson(summary) + "\n");
+    result.written.push_back(json);
+  }
+  return result;
+}
+
+std::string HardwareSummaryToJson(const HardwareRunSummary& s) {
+  const systems::HardwareStatus& h = s.hardware;
+  nlohmann::ordered_json j;
+  j["robot"] = s.robot;
+  j["clock"] = s.clock;
+  j["duration_s"] = s.duration_s;
+  j["wall_time_s"] = s.wall_time_s;
+  j["realtime_factor"] = s.realtime_factor;
+  j["steps"] = s.steps;
+  j["v_measured_mps"] = std::isfinite(s.mean_speed_last_step_mps)
+                            ? nlohmann::ordered_json(s.mean_speed_last_step_mps)
+                            : nlohmann::ordered_json();
+  j["max_motor_torque_nm"] = s.max_motor_torque_nm;
+  j["supervisor_mode"] = s.supervisor_mode;
+  j["supervisor_reason"] = s.supervisor_reason;
+  j["hardware"] = {{"connected", h.connected},
+                   {"stale", h.stale},
+                   {"last_mode", std::string(systems::CommandModeName(h.last_mode))},
+                   {"fault", h.fault},
+                   {"last_error", h.last_error},
+                   {"commands_sent", h.commands_sent},
+                   {"datagrams_received", h.datagrams_received},
+                   {"packets_accepted", h.packets_accepted},
+                   {"malformed", h.malformed},
+                   {"out_of_order", h.out_of_order},
+                   {"dropped", h.dropped},
+                   {"foreign", h.foreign},
+                   {"saturated_commands", h.saturated_commands},
+                   {"non_finite_commands", h.non_finite_commands},
+                   {"last_sensor_sequence", h.last_sensor_sequence}};
+  const auto optional = [&](const char* key, const std::optional<double>& value) {
+    if (value) j[key] = *value;
+  };
+  optional("tick_p50_us", s.tick_p50_us);
+  optional("tick_p99_us", s.tick_p99_us);
+  optional("round_trip_p50_us", s.round_trip_p50_us);
+  optional("round_trip_p99_us", s.round_trip_p99_us);
+  j["error"] = s.error;
+  return j.dump(2);
+}
+
+std::string HardwareSummaryToLine(const HardwareRunSummary& s) {
+  std::ostringstream line;
+  line << "marlo-hw: " << s.clock << " with " << s.robot << ", t = " << s.duration_s << " s in "
+       << s.wall_time_s << " s wall, steps " << s.steps << ", supervisor " << s.supervisor_mode
+       << ", commands " << s.hardware.commands_sent << ", accepted " << s.hardware.packets_accepted
+       << ", malformed " << s.hardware.malformed << ", out of order " << s.hardware.out_of_order
+       << ", dropped " << s.hardware.dropped;
+  if (s.round_trip_p50_us) {
+    line << ", round trip p50 " << *s.round_trip_p50_us << " us p99 " << *s.round_trip_p99_us
+         << " us";
+  }
+  if (!s.error.empty()) line << ", error: " << s.error;
+  return line.str();
+}
+
+}  // namespace marlo::hw

@@ -1,0 +1,59 @@
+#pragma once
+// Runs the hardware diagram (diagrams/hardware_diagram.h) against a robot or
+// marlo-robot-emulator: what `marlo-hw` does, shared with its tests.
+//
+// Outputs in out_dir (when set), written atomically, also after an error or
+// an interrupt: diagram.dot, log.csv (WalkingLogColumns(); ground-truth
+// columns NaN), summary.json (HardwareRunSummary).
+
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagrams/hardware_diagram.h"
+#include "systems/primitives/vector_log_sink.h"
+
+namespace marlo::hw {
+
+struct HardwareRunOptions {
+  diagrams::HardwareDiagramConfig config;
+  double duration = 10;  // s of robot time
+  std::filesystem::path out_dir;
+  // Advance one period at a time and keep each tick's wall time and round
+  // trip (summary: tick_*_us, round_trip_*_us).
+  bool benchmark = false;
+  const std::atomic<bool>* interrupt = nullptr;  // set (e.g. on SIGINT) to stop at the next step
+};
+
+struct HardwareRunSummary {
+  std::string robot;
+  std::string clock;      // "lock-step" | "real time"
+  double duration_s = 0;  // robot time reached
+  double wall_time_s = 0;
+  double realtime_factor = 0;
+  long steps = 0;                       // the controller's step index at the end
+  double mean_speed_last_step_mps = 0;  // v_measured at the end
+  double max_motor_torque_nm = 0;
+  std::string supervisor_mode;  // at the end
+  std::string supervisor_reason;
+  systems::HardwareStatus hardware;  // at the end
+  std::optional<double> tick_p50_us, tick_p99_us, round_trip_p50_us, round_trip_p99_us;
+  std::string error;  // empty when the run ended normally
+};
+
+struct HardwareRunResult {
+  HardwareRunSummary summary;
+  systems::VectorLog log;
+  std::vector<std::filesystem::path> written;
+};
+
+// Throws if the diagram cannot be built; errors during the run (a lost
+// robot in lock-step) end it and are reported in summary.error.
+HardwareRunResult RunHardware(const HardwareRunOptions& options);
+
+std::string HardwareSummaryToJson(const HardwareRunSummary& summary);
+std::string HardwareSummaryToLine(const HardwareRunSummary& summary);
+
+}  // namespace marlo::hw
