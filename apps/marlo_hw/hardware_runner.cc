@@ -44,6 +44,25 @@ int Column(const std::vector<std::string>& columns, const std::string& name) {
   return static_cast<int>(it - columns.begin());
 }
 
+// Round trips of connect requests (each answered with the present state,
+// no plant step): the latency of the link and the robot's packet handling.
+std::vector<double> PingRoundTrips(const std::string& robot, int count) {
+  const systems::UdpAddress to = systems::UdpAddress::Parse(robot, "robot");
+  systems::UdpSocket socket(systems::UdpAddress::Parse("0.0.0.0:0"));
+  const std::vector<std::uint8_t> hello = systems::EncodeCommandPacket({});
+  std::vector<double> us;
+  for (int i = 0; i < count; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    socket.SendTo(hello, to);
+    // A reply that does not decode, or none within a second, is no sample.
+    auto reply = socket.Receive(std::chrono::seconds(1));
+    if (!reply || !systems::DecodeSensorPacket(reply->bytes).ok()) continue;
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                     .count());
+  }
+  return us;
+}
+
 }  // namespace
 
 HardwareRunResult RunHardware(const HardwareRunOptions& options) {
@@ -65,6 +84,14 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
     result.written.push_back(dot);
   }
 
+  if (options.benchmark && options.ping_count > 0) {
+    const std::vector<double> ping =
+        PingRoundTrips(options.config.hardware.robot, options.ping_count);
+    if (!ping.empty()) {
+      summary.ping_p50_us = NearestRank(ping, 0.50);
+      summary.ping_p99_us = NearestRank(ping, 0.99);
+    }
+  }
   systems::Simulator simulator(*hw.diagram);
   // Real time: the simulator's pacing is the controller's clock; lock-step:
   // the robot's answers are.
@@ -190,6 +217,8 @@ std::string HardwareSummaryToJson(const HardwareRunSummary& s) {
   optional("tick_p99_us", s.tick_p99_us);
   optional("round_trip_p50_us", s.round_trip_p50_us);
   optional("round_trip_p99_us", s.round_trip_p99_us);
+  optional("ping_p50_us", s.ping_p50_us);
+  optional("ping_p99_us", s.ping_p99_us);
   j["error"] = s.error;
   return j.dump(2);
 }
@@ -205,6 +234,8 @@ std::string HardwareSummaryToLine(const HardwareRunSummary& s) {
     line << ", round trip p50 " << *s.round_trip_p50_us << " us p99 " << *s.round_trip_p99_us
          << " us";
   }
+  if (s.ping_p50_us)
+    line << ", ping p50 " << *s.ping_p50_us << " us p99 " << *s.ping_p99_us << " us";
   if (!s.error.empty()) line << ", error: " << s.error;
   return line.str();
 }

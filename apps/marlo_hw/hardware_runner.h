@@ -22,8 +22,10 @@ struct HardwareRunOptions {
   double duration = 10;  // s of robot time
   std::filesystem::path out_dir;
   // Advance one period at a time and keep each tick's wall time and round
-  // trip (summary: tick_*_us, round_trip_*_us).
+  // trip (summary: tick_*_us, round_trip_*_us); first time `ping_count`
+  // connect requests from a socket of its own (ping_*_us).
   bool benchmark = false;
+  int ping_count = 1000;
   const std::atomic<bool>* interrupt = nullptr;  // set (e.g. on SIGINT) to stop at the next step
 };
 
@@ -40,6 +42,9 @@ struct HardwareRunSummary {
   std::string supervisor_reason;
   systems::HardwareStatus hardware;  // at the end
   std::optional<double> tick_p50_us, tick_p99_us, round_trip_p50_us, round_trip_p99_us;
+  // --benchmark: the protocol's own round trip, connect request to answer
+  // (the robot answers it without stepping), before the run.
+  std::optional<double> ping_p50_us, ping_p99_us;
   std::string error;  // empty when the run ended normally
 };
 

@@ -155,15 +155,16 @@ void RobotEmulator::ServeLockStep(const std::atomic<bool>& stop, double max_time
 void RobotEmulator::ServeRealTime(const std::atomic<bool>& stop, double max_time) {
   using namespace systems;
   std::optional<UdpAddress> controller;
-  CommandPacket held;  // damping until the first command
+  bool started = false;  // the robot's clock runs from the first command on
+  CommandPacket held;    // damping until the first command
   auto last_command = Clock::now();
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
   auto next_tick = Clock::now() + period;
   while (!stop.load() && !(max_time > 0 && time() >= max_time - 0.5 * period_)) {
-    // Take every command that has arrived; the newest sequence wins. Until a
-    // controller connects, wait for one (the robot stands still in time).
-    const std::chrono::microseconds wait = controller ? std::chrono::microseconds(0) : kStopPoll;
+    // Take every command that has arrived; the newest sequence wins. Until
+    // the first command, wait for one.
+    const std::chrono::microseconds wait = started ? std::chrono::microseconds(0) : kStopPoll;
     for (auto datagram = socket_.Receive(wait); datagram;
          datagram = socket_.Receive(std::chrono::microseconds(0))) {
       Decoded<CommandPacket> decoded = DecodeCommandPacket(datagram->bytes);
@@ -172,20 +173,24 @@ void RobotEmulator::ServeRealTime(const std::atomic<bool>& stop, double max_time
         stats_.last_error = decoded.error;
         continue;
       }
-      controller = datagram->from;
-      last_command = Clock::now();
       if (decoded.packet.sequence == 0) {
+        // A connect request is answered at once with the present state,
+        // as in lock-step; the stream goes to the last controller heard.
         ++stats_.connects;
         last_applied_ = 0;
+        SendSensors(datagram->from);
       } else if (decoded.packet.sequence > last_applied_) {
         held = decoded.packet;
         last_applied_ = held.sequence;
         ++stats_.commands_applied;
+        last_command = Clock::now();
+        controller = datagram->from;
+        started = true;
       } else {
         ++stats_.ignored;
       }
     }
-    if (!controller) {
+    if (!started) {
       next_tick = Clock::now() + period;
       continue;
     }

@@ -57,6 +57,7 @@ TEST(HardwareRunnerTest, LockStepRunAgainstTheEmulatorWritesLogAndSummary) {
   const fs::path out = FreshDir("marlo_hw_lockstep");
   HardwareRunOptions options = OptionsFor(robot.address().ToString(), out);
   options.benchmark = true;
+  options.ping_count = 20;
   const HardwareRunResult result = RunHardware(options);
   stop = true;
   serving.join();
@@ -71,6 +72,8 @@ TEST(HardwareRunnerTest, LockStepRunAgainstTheEmulatorWritesLogAndSummary) {
   ASSERT_TRUE(s.round_trip_p50_us && s.round_trip_p99_us && s.tick_p50_us);
   EXPECT_GT(*s.round_trip_p50_us, 0.0);
   EXPECT_LE(*s.round_trip_p50_us, *s.round_trip_p99_us);
+  ASSERT_TRUE(s.ping_p50_us && s.ping_p99_us);  // the connect requests were answered
+  EXPECT_LE(*s.ping_p50_us, *s.ping_p99_us);
   EXPECT_EQ(result.log.size(), 301u);  // 0, 1 ms, ..., 300 ms
 
   ASSERT_EQ(result.written.size(), 3u);
