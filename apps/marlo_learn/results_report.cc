@@ -187,6 +187,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "| largest RMSE (deg) | largest q^d RMSE (deg) | evaluation (us) | fit (s) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, fs::path> policy_by_name;
+  std::ostringstream worst;  // where each policy's error is
   for (const fs::path& file : policy_files) {
     PolicyTestOptions t;
     t.policy = file;
@@ -206,10 +207,26 @@ int WriteResultsReport(const ResultsReportOptions& options) {
        << Fixed(e.metrics.max_rmse, 3) << " | " << Fixed(e.max_qd_rmse_deg, 3) << " | "
        << Fixed(us, 2) << " | " << Fixed(r.policy.fit_seconds, 2) << " |\n";
     std::printf("  %s\n", r.summary_json.c_str());
+    std::vector<std::pair<double, std::string>> gaits;
+    for (Eigen::Index i = 0; i < e.data.features.rows(); ++i) {
+      if (e.held_out[static_cast<std::size_t>(i)]) {
+        gaits.push_back({e.qd_rmse_deg.row(i).maxCoeff(), e.data.ids[static_cast<std::size_t>(i)]});
+      }
+    }
+    std::sort(gaits.rbegin(), gaits.rend());
+    worst << "- " << file.stem().string() << ":";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, gaits.size()); ++k) {
+      worst << (k ? "," : "") << " " << gaits[k].second << " " << Fixed(gaits[k].first, 2);
+    }
+    worst << "; median over held-out gaits "
+          << Fixed(gaits.empty() ? NAN : gaits[gaits.size() / 2].first, 3) << " deg\n";
   }
   md << "\nEvaluation cost: mean wall time of one `Predict` on this machine (the benchmark "
         "`bench/learning` measures it properly). Figures: `images/<policy>_test.png` (each "
-        "alpha element against the first feature), data in `images/<policy>_test_*.csv`.\n\n";
+        "alpha element against the first feature), data in `images/<policy>_test_*.csv`.\n\n"
+     << "Where the error is: the three held-out gaits with the largest q^d RMSE (deg, largest "
+        "joint) and the median gait:\n\n"
+     << worst.str() << "\n";
   for (const fs::path& file : policy_files) {
     md << "![" << file.stem().string() << "](images/" << file.stem().string() << "_test.png)\n";
   }

@@ -287,6 +287,26 @@ plants::IntegratorKind ReadIntegrator(const Reader& reader, const YAML::Node& no
   return found->second;
 }
 
+void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* scenario) {
+  const std::string path = "controller";
+  reader.RequireMap(map, path);
+  reader.CheckKeys(map, path,
+                   {"speed_regulation_gain", "foot_placement_gain", "step_foot_placement_gain"});
+  const auto at = [&](const char* key) { return path + "." + key; };
+  if (map["speed_regulation_gain"]) {
+    scenario->speed_regulation_gain =
+        reader.Range(map["speed_regulation_gain"], at("speed_regulation_gain"), 0, 5, "");
+  }
+  if (map["foot_placement_gain"]) {
+    scenario->foot_placement_gain =
+        reader.Range(map["foot_placement_gain"], at("foot_placement_gain"), 0, 5, "rad/(m/s)");
+  }
+  if (map["step_foot_placement_gain"]) {
+    scenario->step_foot_placement_gain = reader.Range(
+        map["step_foot_placement_gain"], at("step_foot_placement_gain"), 0, 5, "rad/(m/s)");
+  }
+}
+
 void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
                       plants::MarloPlantOptions* options) {
   const std::string path = "plant_options";
@@ -359,7 +379,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
   reader.CheckKeys(
       root, "",
       {"description", "plant", "duration", "terrain", "terrain_file", "speed_profile", "speed",
-       "pushes", "policy", "urdf", "plant_options", "log_period", "initial_speed", "seed"});
+       "pushes", "policy", "urdf", "plant_options", "log_period", "initial_speed", "seed",
+       "controller"});
 
   Scenario scenario;
   if (root["description"]) scenario.description = reader.String(root["description"], "description");
@@ -429,6 +450,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
     scenario.initial_speed = reader.Range(root["initial_speed"], "initial_speed",
                                           -kMaxScenarioSpeed, kMaxScenarioSpeed, "m/s");
   }
+  if (root["controller"]) ReadControllerGains(reader, root["controller"], &scenario);
   if (root["seed"]) {
     const YAML::Node node = root["seed"];
     long long seed = 0;
@@ -455,6 +477,9 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.urdf = scenario.urdf;
   config.controller.policy = scenario.policy;
   config.controller.planar = scenario.planar;
+  config.controller.speed_regulation_gain = scenario.speed_regulation_gain;
+  config.controller.foot_placement_gain = scenario.foot_placement_gain;
+  config.controller.step_foot_placement_gain = scenario.step_foot_placement_gain;
   config.plant = scenario.plant_options;
   config.plant.planar = scenario.planar;
   config.terrain = scenario.terrain;

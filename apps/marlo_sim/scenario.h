@@ -52,6 +52,10 @@ struct Scenario {
   double log_period = 1e-3;                 // s
   double initial_speed = 0;                 // m/s, forward speed of the initial state
   std::uint64_t seed = 0;                   // for anything random in a run (none yet)
+  // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
+  double speed_regulation_gain = 1.0;
+  double foot_placement_gain = 0.6;       // rad per m/s, within the step
+  double step_foot_placement_gain = 0.0;  // rad per m/s, step to step
 };
 
 // Limits the reader enforces (beyond the plant's own, which it mirrors).

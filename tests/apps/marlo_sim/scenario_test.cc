@@ -143,6 +143,25 @@ void ExpectError(const std::string& text, const std::string& key_and_line,
       << text;
 }
 
+TEST(ScenarioTest, ControllerGains) {
+  const Scenario defaults = Parse("duration: 5\n");
+  EXPECT_EQ(defaults.speed_regulation_gain, 1.0);
+  EXPECT_EQ(defaults.foot_placement_gain, 0.6);
+  EXPECT_EQ(defaults.step_foot_placement_gain, 0.0);
+  const Scenario s = Parse(
+      "controller: {speed_regulation_gain: 1.5, foot_placement_gain: 0.4, "
+      "step_foot_placement_gain: 0.1}\n");
+  EXPECT_EQ(s.speed_regulation_gain, 1.5);
+  EXPECT_EQ(s.foot_placement_gain, 0.4);
+  EXPECT_EQ(s.step_foot_placement_gain, 0.1);
+  const auto config = ToWalkingSimulationConfig(s);
+  EXPECT_EQ(config.controller.speed_regulation_gain, 1.5);
+  EXPECT_EQ(config.controller.foot_placement_gain, 0.4);
+  EXPECT_EQ(config.controller.step_foot_placement_gain, 0.1);
+  ExpectError("controller: {speed_gain: 1}\n", "controller.speed_gain (line 1)", "unknown key");
+  ExpectError("controller: {foot_placement_gain: 9}\n", "controller.foot_placement_gain", "");
+}
+
 TEST(ScenarioTest, UnknownKeysAreErrors) {
   ExpectError("duration: 5\nspeeed: 1\n", "speeed (line 2)", "unknown key; expected one of:");
   ExpectError("pushes:\n  - {start: 1, duration: 0.2, force: 1, direction: forward, when: 2}\n",
