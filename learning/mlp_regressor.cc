@@ -240,11 +240,8 @@ void MlpRegressor::ModelFromJson(const nlohmann::json& model, const std::string&
       report_.iterations = t.value("iterations", 0);
       report_.restart = t.value("restart", 0);
     }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(where + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    const std::string text = e.what();
-    throw std::invalid_argument(text.rfind(source, 0) == 0 ? text : where + ": " + text);
+  } catch (...) {
+    RethrowAsModelError(source);
   }
 }
 

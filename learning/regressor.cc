@@ -99,6 +99,18 @@ Eigen::MatrixXd Regressor::RowsFromJson(const nlohmann::json& json,
   return values;
 }
 
+void Regressor::RethrowAsModelError(const std::string& source) const {
+  const std::string where = source + ": " + kind() + " model: ";
+  try {
+    throw;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(where + e.what());
+  } catch (const std::exception& e) {
+    const std::string text = e.what();
+    throw std::invalid_argument(text.rfind(source, 0) == 0 ? text : where + text);
+  }
+}
+
 nlohmann::json Regressor::ToJson() const {
   return {{"kind", kind()},
           {"features", feature_names_},

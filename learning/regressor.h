@@ -46,6 +46,10 @@ class Regressor {
   static nlohmann::json RowsToJson(const Eigen::MatrixXd& rows);
   Eigen::MatrixXd RowsFromJson(const nlohmann::json& rows, std::size_t expected_rows) const;
   virtual void ModelFromJson(const nlohmann::json& model, const std::string& source) = 0;
+  // Inside a catch block of ModelFromJson: rethrows the error being handled
+  // as std::invalid_argument "<source>: <kind> model: <what>" (unless its
+  // message already starts with the source).
+  [[noreturn]] void RethrowAsModelError(const std::string& source) const;
 
   std::vector<std::string> feature_names_;
   std::vector<std::string> output_names_;

@@ -248,11 +248,8 @@ void SvrRegressor::ModelFromJson(const nlohmann::json& model, const std::string&
       }
       models_.push_back(std::move(m));
     }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(where + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    const std::string text = e.what();
-    throw std::invalid_argument(text.rfind(source, 0) == 0 ? text : where + ": " + text);
+  } catch (...) {
+    RethrowAsModelError(source);
   }
 }
 
