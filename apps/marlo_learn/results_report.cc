@@ -25,20 +25,20 @@ std::string Fixed(double v, int digits) {
   return buffer;
 }
 
-// Mean wall time of one Predict, microseconds.
+// Mean wall time of one Predict, microseconds (a rough figure for the page;
+// bench/learning is the measurement).
 double PredictMicroseconds(const learning::Regressor& r, const Eigen::MatrixXd& features) {
   Eigen::VectorXd out(r.num_outputs());
   const int repeats = 20000;
-  double sink = 0;
+  volatile double sink = 0;  // keeps the loop from being optimized away
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < repeats; ++i) {
-    const Eigen::Index row = i % features.rows();
-    r.Predict(features.row(row).transpose(), out);
-    sink += out[0];
+    r.Predict(features.row(i % features.rows()).transpose(), out);
+    sink = sink + out[0];
   }
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-  return sink == sink ? us / repeats : us / repeats;  // keeps the loop alive
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+             .count() /
+         repeats;
 }
 
 struct Run {
