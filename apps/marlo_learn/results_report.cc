@@ -118,7 +118,9 @@ Recovery PushRecovery(const Run& run, double t_end, double band) {
     r.overshoot_mps = std::max(r.overshoot_mps, error);
     if (error >= band) last_outside = t[0];
   }
-  if (any && !run.result.summary.fell) r.settling_s = last_outside - t_end;
+  // Still outside the band at the end of the run: it never settled.
+  const bool settled = any && run.trace.back()[0] > last_outside;
+  if (settled && !run.result.summary.fell) r.settling_s = last_outside - t_end;
   return r;
 }
 
@@ -296,7 +298,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   }
   md << "## 3. A 200 N push for 0.35 s at 0.5 m/s (Fig. 9)\n\n"
      << "Settling time: from the push's end until the last-step speed stays within 0.1 m/s of "
-        "the command; overshoot: its largest error after the push. The paper compares the "
+        "the command (n/a: it fell, or was still outside at the end of the run); overshoot: its "
+        "largest error after the push. The paper compares the "
         "transition policy with the speed policy; no transition library exists yet "
         "(docs/gait-design.md), so the speed and terrain policies are compared here.\n\n"
      << "| run | fell | settling (s) | overshoot (m/s) | max torque (N m) |\n"
