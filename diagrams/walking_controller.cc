@@ -45,6 +45,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   tracker_config.leg_gear_ratio = model->gear_ratio();
   tracker_config.leg_torque_limit = model->motor_torque_limit();
   tracker_config.foot_placement_gain = config.foot_placement_gain;
+  tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
   auto* tracker = builder.AddSystem<HzdTracker>(model, tracker_config);
 
   builder.ExportInput(estimator->GetInputPort("sensors"), "sensors");

@@ -34,6 +34,7 @@ struct WalkingControllerConfig {
   double step_foot_placement_gain = 0.0;
   // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
   double foot_placement_gain = 0.6;
+  double foot_placement_max_offset = 0.2;  // rad, the correction's bound
 };
 
 // Builds the controller; throws naming the file or field on bad input.

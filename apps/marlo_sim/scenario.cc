@@ -291,7 +291,8 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   const std::string path = "controller";
   reader.RequireMap(map, path);
   reader.CheckKeys(map, path,
-                   {"speed_regulation_gain", "foot_placement_gain", "step_foot_placement_gain"});
+                   {"speed_regulation_gain", "foot_placement_gain", "foot_placement_max_offset",
+                    "step_foot_placement_gain"});
   const auto at = [&](const char* key) { return path + "." + key; };
   if (map["speed_regulation_gain"]) {
     scenario->speed_regulation_gain =
@@ -300,6 +301,10 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   if (map["foot_placement_gain"]) {
     scenario->foot_placement_gain =
         reader.Range(map["foot_placement_gain"], at("foot_placement_gain"), 0, 5, "rad/(m/s)");
+  }
+  if (map["foot_placement_max_offset"]) {
+    scenario->foot_placement_max_offset = reader.Range(
+        map["foot_placement_max_offset"], at("foot_placement_max_offset"), 0, 0.6, "rad");
   }
   if (map["step_foot_placement_gain"]) {
     scenario->step_foot_placement_gain = reader.Range(
@@ -479,6 +484,7 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.planar = scenario.planar;
   config.controller.speed_regulation_gain = scenario.speed_regulation_gain;
   config.controller.foot_placement_gain = scenario.foot_placement_gain;
+  config.controller.foot_placement_max_offset = scenario.foot_placement_max_offset;
   config.controller.step_foot_placement_gain = scenario.step_foot_placement_gain;
   config.plant = scenario.plant_options;
   config.plant.planar = scenario.planar;

@@ -55,6 +55,7 @@ struct Scenario {
   // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
   double speed_regulation_gain = 1.0;
   double foot_placement_gain = 0.6;       // rad per m/s, within the step
+  double foot_placement_max_offset = 0.2;  // rad
   double step_foot_placement_gain = 0.0;  // rad per m/s, step to step
 };
 

@@ -148,9 +148,11 @@ TEST(ScenarioTest, ControllerGains) {
   EXPECT_EQ(defaults.speed_regulation_gain, 1.0);
   EXPECT_EQ(defaults.foot_placement_gain, 0.6);
   EXPECT_EQ(defaults.step_foot_placement_gain, 0.0);
+  EXPECT_EQ(defaults.foot_placement_max_offset, 0.2);
   const Scenario s = Parse(
       "controller: {speed_regulation_gain: 1.5, foot_placement_gain: 0.4, "
-      "step_foot_placement_gain: 0.1}\n");
+      "foot_placement_max_offset: 0.3, step_foot_placement_gain: 0.1}\n");
+  EXPECT_EQ(s.foot_placement_max_offset, 0.3);
   EXPECT_EQ(s.speed_regulation_gain, 1.5);
   EXPECT_EQ(s.foot_placement_gain, 0.4);
   EXPECT_EQ(s.step_foot_placement_gain, 0.1);
@@ -158,6 +160,7 @@ TEST(ScenarioTest, ControllerGains) {
   EXPECT_EQ(config.controller.speed_regulation_gain, 1.5);
   EXPECT_EQ(config.controller.foot_placement_gain, 0.4);
   EXPECT_EQ(config.controller.step_foot_placement_gain, 0.1);
+  EXPECT_EQ(config.controller.foot_placement_max_offset, 0.3);
   ExpectError("controller: {speed_gain: 1}\n", "controller.speed_gain (line 1)", "unknown key");
   ExpectError("controller: {foot_placement_gain: 9}\n", "controller.foot_placement_gain", "");
 }
