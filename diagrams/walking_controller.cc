@@ -11,6 +11,7 @@
 #include "systems/estimators/terrain_estimator.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/policy/gait_policy.h"
+#include "systems/primitives/adder.h"
 
 namespace marlo::diagrams {
 
@@ -46,6 +47,12 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   tracker_config.leg_torque_limit = model->motor_torque_limit();
   tracker_config.foot_placement_gain = config.foot_placement_gain;
   tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
+  if (!config.planar) {
+    // The lateral block owns the hips while walking (the tracker still
+    // damps them in the safe mode).
+    tracker_config.hip_kp = 0;
+    tracker_config.hip_kd = 0;
+  }
   auto* tracker = builder.AddSystem<HzdTracker>(model, tracker_config);
 
   builder.ExportInput(estimator->GetInputPort("sensors"), "sensors");
@@ -62,7 +69,19 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
                   tracker->GetInputPort("control_state"));
   builder.Connect(supervisor->GetOutputPort("tracker_command"),
                   tracker->GetInputPort("tracker_command"));
-  builder.ExportOutput(tracker->GetOutputPort("motor_torque"), "motor_torque");
+  if (config.planar) {
+    builder.ExportOutput(tracker->GetOutputPort("motor_torque"), "motor_torque");
+  } else {
+    auto* lateral = builder.AddSystem<LateralFootPlacement>(config.lateral);
+    auto* sum = builder.AddSystem<Adder>("motor_torque_sum", 2, kNumMotors);
+    builder.Connect(estimator->GetOutputPort("control_state"),
+                    lateral->GetInputPort("control_state"));
+    builder.Connect(supervisor->GetOutputPort("tracker_command"),
+                    lateral->GetInputPort("tracker_command"));
+    builder.Connect(tracker->GetOutputPort("motor_torque"), sum->get_input_port(0));
+    builder.Connect(lateral->GetOutputPort("hip_torque"), sum->get_input_port(1));
+    builder.ExportOutput(sum->get_output_port(0), "motor_torque");
+  }
   builder.ExportOutput(estimator->GetOutputPort("control_state"), "control_state");
   builder.ExportOutput(supervisor->GetOutputPort("supervisor_status"), "supervisor_status");
   builder.ExportOutput(tracker->GetOutputPort("tracking_error"), "tracking_error");

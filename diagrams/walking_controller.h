@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "systems/controllers/lateral_foot_placement.h"
 #include "systems/framework/diagram.h"
 
 namespace marlo::diagrams {
@@ -35,6 +36,9 @@ struct WalkingControllerConfig {
   // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
   double foot_placement_gain = 0.6;
   double foot_placement_max_offset = 0.2;  // rad, the correction's bound
+  // 3D only: the hip abduction control (systems/controllers/lateral_foot_placement.h);
+  // the planar controller holds the hips at zero instead.
+  systems::LateralFootPlacementConfig lateral;
 };
 
 // Builds the controller; throws naming the file or field on bad input.
