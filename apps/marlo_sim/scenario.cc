@@ -272,6 +272,7 @@ plants::IntegratorKind ReadIntegrator(const Reader& reader, const YAML::Node& no
                                       const std::string& path) {
   static const std::map<std::string, plants::IntegratorKind> kKinds = {
       {"semi_explicit_euler2", plants::IntegratorKind::kSemiExplicitEuler2},
+      {"semi_explicit_euler", plants::IntegratorKind::kSemiExplicitEuler},
       {"runge_kutta3", plants::IntegratorKind::kRungeKutta3},
       {"runge_kutta_merson", plants::IntegratorKind::kRungeKuttaMerson},
       {"cpodes", plants::IntegratorKind::kCPodes},
@@ -279,10 +280,12 @@ plants::IntegratorKind ReadIntegrator(const Reader& reader, const YAML::Node& no
   const std::string name = reader.String(node, path);
   const auto found = kKinds.find(name);
   if (found == kKinds.end()) {
-    reader.Fail(path, node,
-                "expected semi_explicit_euler2, runge_kutta3, runge_kutta_merson, cpodes or "
-                "explicit_euler, found \"" +
-                    name + "\"");
+    reader.Fail(
+        path, node,
+        "expected semi_explicit_euler2, semi_explicit_euler, runge_kutta3, runge_kutta_merson, "
+        "cpodes or "
+        "explicit_euler, found \"" +
+            name + "\"");
   }
   return found->second;
 }
@@ -381,11 +384,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
     throw ScenarioError(source_name + ": expected a mapping of scenario keys, found a " +
                         KindOf(root));
   }
-  reader.CheckKeys(
-      root, "",
-      {"description", "plant", "duration", "terrain", "terrain_file", "speed_profile", "speed",
-       "pushes", "policy", "urdf", "plant_options", "log_period", "initial_speed", "seed",
-       "controller"});
+  reader.CheckKeys(root, "",
+                   {"description", "plant", "duration", "terrain", "terrain_file", "speed_profile",
+                    "speed", "pushes", "policy", "urdf", "plant_options", "log_period",
+                    "initial_speed", "seed", "controller"});
 
   Scenario scenario;
   if (root["description"]) scenario.description = reader.String(root["description"], "description");

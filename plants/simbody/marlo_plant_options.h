@@ -37,18 +37,18 @@ struct ContactParameters {
 };
 
 enum class IntegratorKind {
-  kSemiExplicitEuler2,  // Simbody's error-controlled semi-explicit Euler (default)
+  kSemiExplicitEuler2,  // Simbody's error-controlled semi-explicit Euler
   kRungeKutta3,
   kRungeKuttaMerson,   // 4th order, error controlled: the accurate reference
   kCPodes,             // BDF with Newton iterations (implicit)
   kExplicitEuler,      // fixed step = max_step (for measurements only)
-  kSemiExplicitEuler,  // fixed step = max_step, first order, symplectic
+  kSemiExplicitEuler,  // fixed step = max_step, first order, symplectic (default)
 };
 
 struct MarloPlantOptions {
   bool planar = false;   // sagittal plane; roll, yaw, lateral position, hip abduction at 0
   double period = 1e-3;  // s, the sampled plant's update period (0.5 or 1 ms)
-  IntegratorKind integrator = IntegratorKind::kSemiExplicitEuler2;
+  IntegratorKind integrator = IntegratorKind::kSemiExplicitEuler;
   double accuracy = 1e-3;              // integrator relative accuracy
   double constraint_tolerance = 1e-9;  // loop closure, m
   double max_step = 0;                 // s; 0 = the period

@@ -246,7 +246,7 @@ TEST(ScenarioTest, OutOfRangeValuesAreErrors) {
   ExpectError("plant_options: {accuracy: 0.5}\n", "plant_options.accuracy (line 1)",
               "expected a number in (0, 0.1]");
   ExpectError("plant_options: {integrator: leapfrog}\n", "plant_options.integrator (line 1)",
-              "expected semi_explicit_euler2, runge_kutta3");
+              "expected semi_explicit_euler2, semi_explicit_euler, runge_kutta3");
   ExpectError("log_period: 0\n", "log_period (line 1)", "expected a number in [0.0001, 1] s");
   ExpectError("initial_speed: -5\n", "initial_speed (line 1)", "[-2, 2] m/s, found -5");
   ExpectError("seed: -3\n", "seed (line 1)", "expected an integer >= 0, found -3");
