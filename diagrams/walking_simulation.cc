@@ -1,5 +1,7 @@
 #include "diagrams/walking_simulation.h"
 
+#include "systems/controllers/lateral_foot_placement.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +11,7 @@
 #include "gait/gait_library.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/rigid/planar_rigid_model.h"
+#include "systems/controllers/lateral_foot_placement.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/primitives/push_disturbance.h"
 
@@ -63,7 +66,12 @@ plants::MarloPose InitialPose(const plants::RobotDescription& robot, const plant
   const double ground = terrain.Height(0.0, foot_y) + model.foot_radius() - 1e-3;
   pose.torso_position = Eigen::Vector3d(hip.x(), 0.0, ground + hip.y());
   pose.torso_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitY()));
-  pose.torso_linear_velocity = Eigen::Vector3d(hip_velocity.x(), 0.0, hip_velocity.y());
+  // 3D: the nominal frontal sway's speed at the step's start (negative:
+  // towards the right stance foot at -y), so the first step does not begin by
+  // falling sideways.
+  const double lateral =
+      planar ? 0.0 : systems::NominalLateralSpeed(0.0, -foot_y, hip.y(), gait::kStepDuration);
+  pose.torso_linear_velocity = Eigen::Vector3d(hip_velocity.x(), lateral, hip_velocity.y());
   pose.torso_angular_velocity = Eigen::Vector3d(0.0, dq[0], 0.0);
   using namespace systems;
   pose.motor_angle[kRightMotorA] = angles[plants::planar_motor::kStanceA];

@@ -1,7 +1,7 @@
 # The 3D plant on the Wave Field (rolling ground from x = 1 m, waves along
 # and across the walking direction), walking at 0.5 m/s, with the lateral
 # foot-placement controller. Not an acceptance scenario: the 3D robot falls
-# after about 3 s (docs/walking-controller.md).
+# at 6.0 s, 3.1 m in (docs/walking-controller.md).
 description: 3D walking at 0.5 m/s on the Wave Field
 plant: 3d
 duration: 20

@@ -11,6 +11,13 @@ double LegLength(const Eigen::Vector2d& foot) { return std::max(foot.norm(), 0.3
 
 }  // namespace
 
+double NominalLateralSpeed(double time_in_step, double hip_offset, double height,
+                           double step_duration) {
+  const double omega = std::sqrt(9.81 / height);
+  return hip_offset * omega * std::sinh(omega * (time_in_step - 0.5 * step_duration)) /
+         std::cosh(0.5 * omega * step_duration);
+}
+
 LateralFootPlacement::LateralFootPlacement(const LateralFootPlacementConfig& config,
                                            std::string name)
     : LeafSystem(std::move(name)), config_(config) {
@@ -42,8 +49,13 @@ Eigen::Matrix<double, 6, 1> LateralFootPlacement::Compute(const ControlState& s,
 
   const double stance = config_.kp_roll * s.torso_roll + config_.kd_roll * s.torso_roll_rate;
 
-  const double offset =
-      std::clamp(config_.k_velocity * LateralVelocity(s), -config_.max_offset, config_.max_offset);
+  // Towards the swing side is +y on right stance, -y on left stance.
+  const double side = right_stance ? 1.0 : -1.0;
+  const double nominal =
+      side * NominalLateralSpeed(std::clamp(s.time_in_step, 0.0, config_.step_duration),
+                                 config_.hip_offset, config_.nominal_height, config_.step_duration);
+  const double offset = std::clamp(config_.k_velocity * (LateralVelocity(s) - nominal),
+                                   -config_.max_offset, config_.max_offset);
   const double length = LegLength(s.swing_foot);
   const double phi_desired = std::asin(std::clamp(offset / length, -0.9, 0.9));
   const auto& limits = right_stance ? config_.left_limits : config_.right_limits;

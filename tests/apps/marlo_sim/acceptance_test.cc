@@ -150,5 +150,13 @@ INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10"
 // 10 deg slope and falls on it after about 3 m.
 INSTANTIATE_TEST_SUITE_P(DISABLED_TenDegrees, SlopeAcceptance, ::testing::Values("up10"));
 
+// The 3D plant: the planar gaits with the lateral foot-placement controller.
+// Heading is free (no yaw control), so only forward progress is asked of it.
+TEST(Walk3DAcceptance, WalksTwentySecondsOnFlatGround) {
+  const RunSummary s = RunAcceptance("3d_walk_0.5").summary;
+  EXPECT_GT(s.steps, static_cast<int>(s.duration_s / 0.7));
+  EXPECT_GT(s.distance_m, 5.0);
+}
+
 }  // namespace
 }  // namespace marlo::sim

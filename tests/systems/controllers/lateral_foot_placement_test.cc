@@ -13,6 +13,8 @@ ControlState Walking(int stance) {
   s.stance_leg = stance;
   s.stance_foot = Eigen::Vector2d(0, -0.85);
   s.swing_foot = Eigen::Vector2d(0, -0.75);
+  // Mid-step: the nominal sway's lateral speed is zero there.
+  s.time_in_step = 0.175;
   return s;
 }
 
@@ -90,6 +92,25 @@ TEST(LateralFootPlacementTest, TheSwingFootStepsTowardsTheLateralVelocity) {
     s.motor_velocity[stance_hip] = 0.3;
     EXPECT_LT(block.Compute(s, Walk())[swing_hip], 0);
   }
+}
+
+TEST(LateralFootPlacementTest, TheNominalSwayOfFeetUnderTheHips) {
+  // The linear inverted pendulum from the hip offset at t = 0 back to it at
+  // T: symmetric about mid-step, towards the stance foot first.
+  const double a = 0.1831, z = 0.85, T = 0.35, omega = std::sqrt(9.81 / z);
+  EXPECT_NEAR(NominalLateralSpeed(0.5 * T, a, z, T), 0.0, 1e-15);
+  EXPECT_NEAR(NominalLateralSpeed(0, a, z, T), -a * omega * std::tanh(omega * T / 2), 1e-12);
+  EXPECT_NEAR(NominalLateralSpeed(T, a, z, T), -NominalLateralSpeed(0, a, z, T), 1e-12);
+  // Swing-side speed at the step's end equal to the nominal: no offset.
+  const LateralFootPlacement block;
+  ControlState s = Walking(kRightLeg);
+  s.time_in_step = T;
+  const double target = NominalLateralSpeed(T, a, z, T);  // +y on right stance
+  // The stance hip's rate that gives this lateral speed (phi = 0, roll 0):
+  // v = -L phi_rate.
+  s.motor_velocity[kRightHip] = -target / 0.85;
+  EXPECT_NEAR(block.LateralVelocity(s), target, 1e-12);
+  EXPECT_NEAR(block.Compute(s, Walk())[kLeftHip], 0.0, 1e-9);
 }
 
 TEST(LateralFootPlacementTest, SaturatesAtTheMotorLimitAndTheJointLimits) {
