@@ -90,11 +90,23 @@ ConstraintMargins EvaluateMargins(const std::vector<StepSample>& samples,
   return m;
 }
 
-int InequalityCount(int sample_count) { return sample_count * 17 + (sample_count - 2) + 5; }
+namespace {
+constexpr int kPerSample = 11;        // torques (8), friction cone (2), normal force
+constexpr int kPerConfiguration = 6;  // knee bounds (4), torso pitch (2)
+constexpr int kImpactCount = 4;       // impulse, impact friction cone (2), lift-off
+}  // namespace
+
+int InequalityCount(int sample_count, const InequalitySelection& selection) {
+  const int configurations =
+      sample_count - !selection.first_configuration - !selection.last_configuration;
+  return sample_count * kPerSample + configurations * kPerConfiguration + (sample_count - 2) + 1 +
+         (selection.impact ? kImpactCount : 0);
+}
 
 void AppendInequalities(const std::vector<StepSample>& samples, const plants::ImpactResult& impact,
                         double step_duration, double terrain_height, const GaitLimits& limits,
-                        double backoff, std::vector<double>& g) {
+                        double backoff, std::vector<double>& g,
+                        const InequalitySelection& selection) {
   const double torque = limits.motor_torque * (1 - backoff);
   const double mu = limits.friction_coefficient * (1 - backoff);
   const double fn_min = limits.min_normal_force * (1 + backoff);
@@ -109,6 +121,10 @@ void AppendInequalities(const std::vector<StepSample>& samples, const plants::Im
     g.push_back((ft - mu * fn) / kForceScale);
     g.push_back((-ft - mu * fn) / kForceScale);
     g.push_back((fn_min - fn) / kForceScale);
+    if ((k == 0 && !selection.first_configuration) ||
+        (k + 1 == samples.size() && !selection.last_configuration)) {
+      continue;
+    }
     for (int knee : {kStanceKneeAngle, kSwingKneeAngle}) {
       g.push_back(limits.knee_min + knee_pad - s.q[knee]);
       g.push_back(s.q[knee] - (limits.knee_max - knee_pad));
@@ -129,6 +145,7 @@ void AppendInequalities(const std::vector<StepSample>& samples, const plants::Im
   g.push_back(
       (std::max(0.0, terrain_height) + limits.min_clearance * (1 + backoff) - mid.swing_foot.y()) /
       kLengthScale);
+  if (!selection.impact) return;
   g.push_back((impact.impulse.norm() - limits.max_impact_impulse * (1 - backoff)) /
               limits.max_impact_impulse);
   g.push_back((impact.impulse.x() - mu * impact.impulse.y()) / limits.max_impact_impulse);

@@ -60,15 +60,31 @@ ConstraintMargins EvaluateMargins(const std::vector<StepSample>& samples,
                                   const plants::ImpactResult& impact, double step_duration,
                                   const StepTargets& targets, const GaitLimits& limits);
 
+// Which of a step's inequalities to state. A multi-step problem leaves out
+// those that are functions of a state other constraints already fix: the
+// first sample's configuration (the given initial state, or the previous
+// step's last sample relabelled) and, on the last step, the pre-impact
+// configuration and the impact (fixed by the target state). Stated twice or
+// fixed by equalities, such a constraint is active at every solution that
+// ends in a periodic gait (the periodic gaits sit on these bounds), with a
+// gradient in the span of the others: the active-set Jacobian is then rank
+// deficient, and SLSQP does not converge on it.
+struct InequalitySelection {
+  bool first_configuration = true;  // knee and torso bounds at the first sample
+  bool last_configuration = true;   // knee and torso bounds at the last sample
+  bool impact = true;               // impulse, impact friction cone, lift-off
+};
+
 // The sample-wise inequality constraints g <= 0 that the optimizer hands to
 // NLopt, scaled to O(1), with the limits tightened by `backoff` (a fraction,
 // e.g. 0.01) so that a dense re-check against the exact limits still passes
 // between samples. Appends to g.
 void AppendInequalities(const std::vector<StepSample>& samples, const plants::ImpactResult& impact,
                         double step_duration, double terrain_height, const GaitLimits& limits,
-                        double backoff, std::vector<double>& g);
+                        double backoff, std::vector<double>& g,
+                        const InequalitySelection& selection = {});
 
 // The number AppendInequalities appends for `sample_count` samples.
-int InequalityCount(int sample_count);
+int InequalityCount(int sample_count, const InequalitySelection& selection = {});
 
 }  // namespace marlo::gait

@@ -301,9 +301,26 @@ class MultiStepProblem : public Problem {
   // constraint Jacobian rank-deficient, which SLSQP does not survive.
   int equality_count() const override { return 10 + 3 * steps_ - 1; }
   int inequality_count() const override {
-    return steps_ * InequalityCount(simulator_.rk4_steps() / Stride() + 1);
+    int count = 0;
+    for (int s = 0; s < steps_; ++s) {
+      count += InequalityCount(simulator_.rk4_steps() / Stride() + 1, Selection(s));
+    }
+    return count;
   }
   int Stride() const { return owner_.options().multi_step_constraint_stride; }
+  // Every step's first configuration is given (step 0) or the previous
+  // step's last one; the last step's pre-impact state and impact are fixed by
+  // the target state, which a verified periodic gait reaches within its
+  // bounds. See InequalitySelection.
+  InequalitySelection Selection(int step) const {
+    InequalitySelection selection;
+    selection.first_configuration = false;
+    if (step + 1 == steps_) {
+      selection.last_configuration = false;
+      selection.impact = false;
+    }
+    return selection;
+  }
 
   bool Evaluate(const Eigen::VectorXd& x, Values& v) override {
     const double period = owner_.options().step_duration;
@@ -326,7 +343,7 @@ class MultiStepProblem : public Problem {
         strided_.push_back(results_[s].samples[k]);
       }
       AppendInequalities(strided_, results_[s].impact, period, h_, owner_.options().limits,
-                         owner_.options().backoff, v.ineq);
+                         owner_.options().backoff, v.ineq, Selection(s));
       state = owner_.PeriodicInitialState(y);
     }
     for (int i = 0; i < 5; ++i) {
