@@ -18,7 +18,9 @@
 // impact of step s's pre-impact block; each step's integrated theta must meet
 // its block (2 S equalities), every touchdown but the last is at height h
 // (S - 1; the last is implied by the target), and the last impact must give
-// the target state (10).
+// the target state (10). Inequalities these fix (each step's first
+// configuration, the last step's pre-impact configuration and impact) are
+// left out: see InequalitySelection in gait_constraints.h.
 //
 // Cost: integral of the squared motor torques over each step (summed over
 // steps). Inequalities: gait_constraints.h, sampled at every RK4 node with a

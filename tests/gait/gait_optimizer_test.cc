@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "gait/gait_library.h"
 #include "gait/gait_verifier.h"
 #include "plants/model/urdf_loader.h"
 
@@ -126,6 +127,49 @@ TEST_F(GaitOptimizerTest, MultiStepRefusesAWrongSizedStart) {
   }
   EXPECT_THROW(optimizer_->SolveMultiStep(start, start, 0, 0.0, Eigen::VectorXd::Zero(0)),
                std::invalid_argument);
+}
+
+TEST_F(GaitOptimizerTest, TrivialTransitionFindsTheRepeatedPeriodicGaitOrBetter) {
+  // 0.4 -> 0.4 m/s on flat ground, set up as the builder does: from the
+  // shipped gait's stored state, warm started from its record in every step.
+  // The gait repeated three times is a solution, so the optimizer must
+  // converge, verify and cost no more than it.
+  const GaitLibrary library =
+      LoadGaitLibrary(std::string(MARLO_SOURCE_DIR) + "/models/gaits/train_periodic.jsonl");
+  const GaitRecord* periodic = nullptr;
+  for (const GaitRecord& r : library.records) {
+    if (std::abs(r.features.commanded_speed - 0.4) < 1e-9 &&
+        std::abs(r.features.terrain_height) < 1e-9) {
+      periodic = &r;
+    }
+  }
+  ASSERT_NE(periodic, nullptr);
+  const StepState state{periodic->q0, periodic->qdot0};
+  constexpr int kSteps = 3;
+  constexpr int kStride = GaitOptimizer::kPeriodicDecisionSize;
+  Eigen::VectorXd warm(kStride * kSteps);
+  for (int s = 0; s < kSteps; ++s) {
+    warm.segment(kStride * s, kStride) = GaitOptimizer::PeriodicDecisionFromRecord(*periodic);
+  }
+  const GaitSolution solution = optimizer_->SolveMultiStep(state, state, kSteps, 0.0, warm);
+  ASSERT_TRUE(solution.valid) << solution.status;
+  ASSERT_EQ(solution.records.size(), static_cast<std::size_t>(kSteps));
+  double cost = 0;
+  for (const GaitRecord& r : solution.records) {
+    cost += r.cost;
+    const GaitVerification v = VerifyGait(*model_, r);
+    EXPECT_TRUE(v.passed) << "step " << r.step_index << ": " << v.message;
+  }
+  // The steps chain: each starts where the previous one's impact leaves it,
+  // the last ends in the periodic gait's state.
+  for (int s = 0; s + 1 < kSteps; ++s) {
+    EXPECT_EQ(solution.records[s].q_end, solution.records[s + 1].q0);
+    EXPECT_EQ(solution.records[s].qdot_end, solution.records[s + 1].qdot0);
+  }
+  EXPECT_EQ(solution.records.back().q_end, periodic->q0);
+  EXPECT_EQ(solution.records.back().qdot_end, periodic->qdot0);
+  // Simpson's rule on the same nodes: the repeated gait costs 3 times its own.
+  EXPECT_LE(cost, kSteps * periodic->cost * (1 + 1e-9));
 }
 
 }  // namespace
