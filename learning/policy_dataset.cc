@@ -41,6 +41,10 @@ PolicyData SelectPolicyData(const std::vector<std::filesystem::path>& libraries,
           std::abs(r.features.terrain_height - *filter.terrain_height) > 1e-9) {
         continue;
       }
+      if (filter.speed_range && (r.features.commanded_speed < filter.speed_range->first - 1e-9 ||
+                                 r.features.commanded_speed > filter.speed_range->second + 1e-9)) {
+        continue;
+      }
       chosen.push_back(&r);
     }
   }

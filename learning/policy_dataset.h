@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gait/gait_record.h"
@@ -18,6 +19,8 @@ struct RecordFilter {
   std::vector<gait::GaitKind> kinds = {gait::GaitKind::kPeriodic};
   // Only records at this terrain height (within 1e-9 m) when set.
   std::optional<double> terrain_height;
+  // Only records whose commanded speed is in [min, max] (m/s) when set.
+  std::optional<std::pair<double, double>> speed_range;
 };
 
 struct PolicyData {

@@ -77,6 +77,9 @@ void WritePolicyFile(const std::filesystem::path& path, const PolicyFile& p) {
         {"kinds", kinds},
         {"terrain_height",
          p.filter.terrain_height ? nlohmann::json(*p.filter.terrain_height) : nlohmann::json()},
+        {"speed_range", p.filter.speed_range ? nlohmann::json({p.filter.speed_range->first,
+                                                               p.filter.speed_range->second})
+                                             : nlohmann::json()},
         {"samples", p.training_features.rows()},
         {"features", features},
         {"fit_seconds", p.fit_seconds}}},
@@ -118,6 +121,11 @@ PolicyFile ReadPolicyFile(const std::filesystem::path& path) {
       }
       if (t.contains("terrain_height") && !t.at("terrain_height").is_null()) {
         p.filter.terrain_height = t.at("terrain_height").get<double>();
+      }
+      if (t.contains("speed_range") && !t.at("speed_range").is_null()) {
+        const auto range = t.at("speed_range").get<std::vector<double>>();
+        if (range.size() != 2) throw std::invalid_argument("speed_range needs [min, max]");
+        p.filter.speed_range = std::make_pair(range[0], range[1]);
       }
       const auto rows = t.value("features", std::vector<std::vector<double>>{});
       p.training_features.resize(static_cast<Eigen::Index>(rows.size()),

@@ -2,7 +2,7 @@
 // Policy files: a trained regressor and how it was trained, as the
 // GaitPolicy block loads them. JSON, versioned:
 //   {"format": "marlo-gait-policy", "version": 1, "name", "method",
-//    "training": {"spec", "libraries", "kinds", "terrain_height", "samples",
+//    "training": {"spec", "libraries", "kinds", "terrain_height", "speed_range", "samples",
 //                 "features": [[...], ...], "fit_seconds"},
 //    "regressor": {...}}  (learning/regressor.h)
 // "training.features" keeps the training inputs so that an evaluation can

@@ -103,7 +103,7 @@ PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
     r.Fail("features", "bilinear_interpolation takes exactly two features");
   }
   const YAML::Node training = r.Required(root, "training", "training");
-  r.OnlyKeys(training, "training", {"libraries", "kinds", "terrain_height"});
+  r.OnlyKeys(training, "training", {"libraries", "kinds", "terrain_height", "speed_range"});
   for (const std::string& library :
        Texts(r, r.Required(training, "libraries", "training.libraries"), "training.libraries")) {
     std::filesystem::path p(library);
@@ -123,6 +123,13 @@ PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
   if (training["terrain_height"]) {
     spec.filter.terrain_height =
         r.Number(training["terrain_height"], "training.terrain_height", -0.5, 0.5);
+  }
+  if (training["speed_range"]) {
+    const auto range = Numbers(r, training["speed_range"], "training.speed_range", -5, 5);
+    if (range.size() != 2 || range[0] > range[1]) {
+      r.Fail("training.speed_range", "expected [min, max] with min <= max");
+    }
+    spec.filter.speed_range = std::make_pair(range[0], range[1]);
   }
   if (root["svr"]) ReadSvr(r, root["svr"], spec.svr);
   if (root["mlp"]) ReadMlp(r, root["mlp"], spec.mlp);

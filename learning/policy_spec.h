@@ -9,6 +9,7 @@
 //     libraries: [../gaits/train_periodic.jsonl]   # relative to the spec's folder
 //     kinds: [periodic]                  # periodic | transition | perturbed
 //     terrain_height: 0.0                # optional: only records at this height
+//     speed_range: [0.0, 0.6]            # optional: only commanded speeds in it, m/s
 //   svr: {c: [1, 10], gamma: [0.1, 1], epsilon: [0.01], folds: 5, seed: 1}    # optional
 //   mlp: {hidden: [10], max_iterations: 500, validation_fraction: 0.15,
 //         max_validation_failures: 6, restarts: 4, seed: 1}                   # optional

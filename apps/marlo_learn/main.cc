@@ -2,7 +2,7 @@
 // testing library, and run the paper's evaluation (docs/results.md).
 //
 //   marlo-learn train SPEC.yaml --out POLICY.json
-//   marlo-learn test POLICY.json --data TEST.jsonl [--out PREFIX]
+//   marlo-learn test POLICY.json --data TEST.jsonl [--data TEST2.jsonl] [--out PREFIX]
 //   marlo-learn report [--policies DIR] [--out docs/results.md]
 
 #include <CLI/CLI.hpp>
@@ -32,15 +32,16 @@ int Train(const fs::path& spec_file, const fs::path& out) {
   return 0;
 }
 
-int Test(const fs::path& policy, const fs::path& data, const fs::path& out_prefix) {
+int Test(const fs::path& policy, const std::vector<fs::path>& data, const fs::path& out_prefix) {
   apps::PolicyTestOptions options;
   options.policy = policy;
   options.data = data;
   options.out_prefix = out_prefix;
   const apps::PolicyTestResult r = apps::TestPolicy(options);
   const auto& m = r.evaluation.metrics;
-  std::printf("%s on %s: %ld records, %d held out\n", policy.c_str(), data.c_str(),
-              static_cast<long>(r.evaluation.data.features.rows()), r.evaluation.held_out_count);
+  std::printf("%s on %zu testing libraries: %ld records, %d held out\n", policy.c_str(),
+              data.size(), static_cast<long>(r.evaluation.data.features.rows()),
+              r.evaluation.held_out_count);
   std::printf("  lowest R^2 %.5f, largest alpha RMSE %.4f deg, largest q^d RMSE %.4f deg\n",
               m.min_r2, m.max_rmse, r.evaluation.max_qd_rmse_deg);
   if (!out_prefix.empty()) {
@@ -55,8 +56,9 @@ int Test(const fs::path& policy, const fs::path& data, const fs::path& out_prefi
 int main(int argc, char** argv) {
   CLI::App app{"Fit, test and evaluate MARLO gait policies"};
   app.require_subcommand(1);
-  fs::path spec, out, policy, data, test_out, policies_dir = "models/policies",
-                                              report_out = "docs/results.md";
+  fs::path spec, out, policy, test_out, policies_dir = "models/policies",
+                                        report_out = "docs/results.md";
+  std::vector<fs::path> data;
   bool quick = false;
   CLI::App* train = app.add_subcommand("train", "fit a policy from a training spec");
   train->add_option("spec", spec, "training spec (YAML)")->required()->check(CLI::ExistingFile);

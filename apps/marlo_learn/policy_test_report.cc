@@ -89,12 +89,14 @@ PolicyTestResult TestPolicy(const PolicyTestOptions& options) {
   result.policy = learning::ReadPolicyFile(options.policy);
   const learning::RecordFilter filter = options.filter.value_or(result.policy.filter);
   learning::PolicyData data =
-      learning::SelectPolicyData({options.data}, result.policy.regressor->feature_names(), filter);
+      learning::SelectPolicyData(options.data, result.policy.regressor->feature_names(), filter);
+  std::string data_names;
+  for (const auto& d : options.data) data_names += (data_names.empty() ? "" : ", ") + d.string();
   try {
     result.evaluation = learning::EvaluatePolicy(*result.policy.regressor,
                                                  result.policy.training_features, std::move(data));
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(options.data.string() + ": " + e.what());
+    throw std::invalid_argument(data_names + ": " + e.what());
   }
   const auto& e = result.evaluation;
   const auto names = gait::AlphaNames();
@@ -102,7 +104,7 @@ PolicyTestResult TestPolicy(const PolicyTestOptions& options) {
   const nlohmann::json summary = {
       {"policy", result.policy.name},
       {"method", result.policy.regressor->kind()},
-      {"data", options.data.string()},
+      {"data", data_names},
       {"records", e.data.features.rows()},
       {"held_out", e.held_out_count},
       {"min_r2", Number(e.metrics.min_r2)},

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "learning/policy_evaluation.h"
 #include "learning/policy_file.h"
@@ -17,8 +18,8 @@ namespace marlo::apps {
 
 struct PolicyTestOptions {
   std::filesystem::path policy;
-  std::filesystem::path data;
-  std::filesystem::path out_prefix;  // empty: no files
+  std::vector<std::filesystem::path> data;  // testing libraries (records pooled)
+  std::filesystem::path out_prefix;         // empty: no files
   // Override the policy's own training filter for the testing records.
   std::optional<learning::RecordFilter> filter;
 };

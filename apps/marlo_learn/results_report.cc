@@ -193,7 +193,10 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   for (const fs::path& file : policy_files) {
     PolicyTestOptions t;
     t.policy = file;
-    t.data = test_library;
+    t.data = {test_library};
+    // The transition testing set joins for policies trained on transitions.
+    const fs::path transitions = models / "gaits/test_transition.jsonl";
+    if (options.test_library.empty() && fs::exists(transitions)) t.data.push_back(transitions);
     t.out_prefix = images / (file.stem().string() + "_test");
     const PolicyTestResult r = TestPolicy(t);
     const auto& e = r.evaluation;
@@ -281,7 +284,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   std::vector<Run> pushes;
   std::vector<Recovery> recoveries;
   for (const auto& name :
-       {std::string("speed_li"), std::string("speed_nn"), std::string("terrain_bili")}) {
+       {std::string("speed_li"), std::string("speed_nn"), std::string("terrain_bili"),
+        std::string("transition_nn"), std::string("unified_nn")}) {
     if (policy(name).empty()) continue;
     for (double force : {200.0, -200.0}) {
       std::ostringstream yaml;
@@ -300,8 +304,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
      << "Settling time: from the push's end until the last-step speed stays within 0.1 m/s of "
         "the command (n/a: it fell, or was still outside at the end of the run); overshoot: its "
         "largest error after the push. The paper compares the "
-        "transition policy with the speed policy; no transition library exists yet "
-        "(docs/gait-design.md), so the speed and terrain policies are compared here.\n\n"
+        "transition policy with the speed policy (the transition policy settles faster and "
+        "overshoots less there).\n\n"
      << "| run | fell | settling (s) | overshoot (m/s) | max torque (N m) |\n"
      << "|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < pushes.size(); ++i) {
@@ -359,8 +363,10 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     }
   }
   md << "\n## 5. Recovery from initial-state perturbations (Fig. 8)\n\n"
-     << "Needs the transition library (three-step optimizations from perturbed states), which "
-        "is not built yet; see docs/gait-design.md.\n";
+     << "Not simulated yet: the paper starts the robot from the largest testing perturbations "
+        "and counts the steps to converge against the optimal three-step transition gait. The "
+        "transition libraries exist (models/gaits/*_transition.jsonl); the transition policy's "
+        "fit to the testing transitions is in section 1.\n";
   systems::WriteFileAtomically(options.out, md.str());
   std::printf("%s: written\n", options.out.c_str());
   return 0;

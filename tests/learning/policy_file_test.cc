@@ -64,6 +64,29 @@ TEST_F(PolicyFileTest, TrainsFromTheShippedLibraryAndRoundTrips) {
   EXPECT_EQ(reloaded.regressor->Predict(f), policy.regressor->Predict(f));
 }
 
+TEST_F(PolicyFileTest, SpeedRangeSelectsAndRoundTrips) {
+  const PolicySpec spec = LoadPolicySpec(Write("s.yaml",
+                                               "name: fwd\nmethod: linear_interpolation\n"
+                                               "features: [commanded_speed]\n"
+                                               "training:\n  libraries: [" +
+                                                   library().string() +
+                                                   "]\n  terrain_height: 0.0\n"
+                                                   "  speed_range: [0.0, 0.6]\n"));
+  const PolicyFile policy = TrainPolicy(spec);
+  EXPECT_EQ(policy.training_features.rows(), 4);  // 0, 0.2, 0.4, 0.6
+  WritePolicyFile(dir_ / "fwd.json", policy);
+  const PolicyFile reloaded = ReadPolicyFile(dir_ / "fwd.json");
+  ASSERT_TRUE(reloaded.filter.speed_range.has_value());
+  EXPECT_EQ(reloaded.filter.speed_range->second, 0.6);
+  EXPECT_THAT(
+      [&] {
+        LoadPolicySpec(Write("b.yaml",
+                             "name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n"
+                             "training: {libraries: [x.jsonl], speed_range: [1, 0]}\n"));
+      },
+      ThrowsMessage<gait::SpecError>(HasSubstr("'training.speed_range': expected [min, max]")));
+}
+
 TEST_F(PolicyFileTest, RefusesAnotherFormatOrVersion) {
   EXPECT_THAT([&] { ReadPolicyFile(Write("a.json", R"({"format": "x"})")); },
               ThrowsMessage<std::invalid_argument>(

@@ -20,7 +20,7 @@ TEST(PolicyTestReportTest, ShippedSpeedPolicyAgainstTheTestingLibrary) {
   fs::create_directories(out.parent_path());
   PolicyTestOptions options;
   options.policy = kModels / "policies/speed_li.json";
-  options.data = kModels / "gaits/test_periodic.jsonl";
+  options.data = {kModels / "gaits/test_periodic.jsonl"};
   options.out_prefix = out;
   const PolicyTestResult r = TestPolicy(options);
   // The policy's own filter: the flat-ground gaits, v = -1.2 .. 1.2 by 0.1.
@@ -41,7 +41,7 @@ TEST(PolicyTestReportTest, ShippedSpeedPolicyAgainstTheTestingLibrary) {
 TEST(PolicyTestReportTest, NamesTheDataFileWhenNothingIsHeldOut) {
   PolicyTestOptions options;
   options.policy = kModels / "policies/speed_li.json";
-  options.data = kModels / "gaits/train_periodic.jsonl";  // the training data itself
+  options.data = {kModels / "gaits/train_periodic.jsonl"};  // the training data itself
   EXPECT_THAT([&] { TestPolicy(options); },
               ThrowsMessage<std::invalid_argument>(HasSubstr(
                   "train_periodic.jsonl: every testing record coincides with a training record")));
