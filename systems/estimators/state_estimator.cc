@@ -117,7 +117,12 @@ void StateEstimator::Update(const Context& context, State* next) const {
   s.torso_roll = roll;
   s.torso_yaw = yaw;
   s.torso_roll_rate = m.imu_angular_velocity[0];
-  if (first) memory.step_start_hip_x = -s.stance_foot.x();
+  if (first) {
+    // The first message starts the first step: its features are the state now.
+    memory.step_start_hip_x = -s.stance_foot.x();
+    s.stance_leg_angle_at_start = s.q[0] + s.q[1];
+    s.stance_leg_rate_at_start = s.dq[0] + s.dq[1];
+  }
 
   if (memory.stale_ticks > config_.stale_after_ticks) {
     s.valid = false;

@@ -104,6 +104,10 @@ PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorComma
                                   const TerrainEstimate* terrain) const {
   PolicyStatus status;
   status.features.resize(static_cast<Eigen::Index>(features_.size()));
+  // Before the first touchdown no step has been measured: the walk is taken
+  // to start on the commanded speed's gait (as a simulation starts).
+  const double previous_speed =
+      state.step_index == 0 ? command.target_speed : state.previous_step_speed;
   for (std::size_t i = 0; i < features_.size(); ++i) {
     double value = 0;
     switch (features_[i]) {
@@ -114,13 +118,12 @@ PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorComma
         value = state.stance_leg_rate_at_start;
         break;
       case Feature::kPreviousSpeed:
-        value = state.previous_step_speed;
+        value = previous_speed;
         break;
       case Feature::kCommandedSpeed:
         value = sees_previous_speed_ ? command.target_speed
-                                     : state.previous_step_speed +
-                                           config_.speed_regulation_gain *
-                                               (command.target_speed - state.previous_step_speed);
+                                     : previous_speed + config_.speed_regulation_gain *
+                                                            (command.target_speed - previous_speed);
         break;
       case Feature::kTerrainHeight:
         value = terrain ? terrain->step_height : 0.0;

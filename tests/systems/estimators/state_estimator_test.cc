@@ -58,6 +58,9 @@ TEST(StateEstimatorTest, MapsSensorsToThePapersCoordinates) {
   const double length = std::cos(0.6), phi = 0.1 - 0.2;
   EXPECT_NEAR(s.stance_foot.x(), -length * std::sin(phi), 1e-12);
   EXPECT_NEAR(s.stance_foot.y(), -length * std::cos(phi), 1e-12);
+  // The first message starts the first step: its features are set from it.
+  EXPECT_EQ(s.step_index, 0);
+  EXPECT_NEAR(s.stance_leg_angle_at_start, phi, 1e-12);
 }
 
 TEST(StateEstimatorTest, DetectsTouchdownDebouncedAndMeasuresTheStep) {

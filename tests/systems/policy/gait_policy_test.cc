@@ -34,12 +34,17 @@ TEST(GaitPolicyTest, RegulatesSpeedThroughTheCommandedSpeedFeature) {
   GaitPolicy policy(SpeedPolicy(), config);
   auto context = policy.CreateDefaultContext();
   ControlState state;
+  state.step_index = 3;  // a step has been measured
   state.previous_step_speed = 0.2;
   policy.GetInputPort("control_state").FixValue(context.get(), state);
   policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{0.6, false});
   // Feature 0.2 + 0.5 (0.6 - 0.2) = 0.4, interpolated linearly.
   EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.4, 1e-12);
   EXPECT_FALSE(policy.GetOutputPort("policy_status").Eval<PolicyStatus>(*context).clamped);
+  // Before the first touchdown the walk counts as on the commanded gait.
+  state.step_index = 0;
+  policy.GetInputPort("control_state").FixValue(context.get(), state);
+  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.6, 1e-12);
 }
 
 TEST(GaitPolicyTest, ClampsFeaturesOutsideTheTrainedRangeAndSaysSo) {
