@@ -401,12 +401,25 @@ std::string MarginStatus(const std::vector<GaitRecord>& records) {
   return std::string(kStatusSolved);
 }
 
-void FinishSolution(const NloptRun& run, GaitSolution& solution) {
+// The run's bookkeeping in a solution, whatever its outcome.
+void RecordRun(const NloptRun& run, GaitSolution& solution) {
   solution.decision = run.x;
   solution.solver_result = ResultName(run.result);
   solution.solve_time = run.seconds;
   solution.solve_cpu_time = run.cpu_seconds;
   solution.evaluations = run.evaluations;
+}
+
+// The final point could not be simulated.
+GaitSolution BlownUpSolution(const NloptRun& run) {
+  GaitSolution solution;
+  RecordRun(run, solution);
+  solution.status = "not_converged: simulation blew up";
+  return solution;
+}
+
+void FinishSolution(const NloptRun& run, GaitSolution& solution) {
+  RecordRun(run, solution);
   const std::string margins = MarginStatus(solution.records);
   if (!Converged(run.result)) {
     solution.status = "not_converged: " + solution.solver_result;
@@ -569,15 +582,7 @@ GaitSolution GaitOptimizer::SolvePeriodic(double speed, double terrain_height,
   Values v;
   v.eq.resize(problem.equality_count());
   GaitSolution solution;
-  if (!problem.Evaluate(run.x, v)) {
-    solution.decision = run.x;
-    solution.status = "not_converged: simulation blew up";
-    solution.solver_result = ResultName(run.result);
-    solution.solve_time = run.seconds;
-    solution.solve_cpu_time = run.cpu_seconds;
-    solution.evaluations = run.evaluations;
-    return solution;
-  }
+  if (!problem.Evaluate(run.x, v)) return BlownUpSolution(run);
   StepTargets targets;
   targets.terrain_height = terrain_height;
   targets.speed = speed;
@@ -625,15 +630,7 @@ GaitSolution GaitOptimizer::SolveMultiStep(const StepState& initial, const StepS
   Values v;
   v.eq.resize(problem.equality_count());
   GaitSolution solution;
-  if (!problem.Evaluate(run.x, v)) {
-    solution.decision = run.x;
-    solution.status = "not_converged: simulation blew up";
-    solution.solver_result = ResultName(run.result);
-    solution.solve_time = run.seconds;
-    solution.solve_cpu_time = run.cpu_seconds;
-    solution.evaluations = run.evaluations;
-    return solution;
-  }
+  if (!problem.Evaluate(run.x, v)) return BlownUpSolution(run);
   const double period = options_.step_duration;
   for (int s = 0; s < steps; ++s) {
     const StepResult& step = problem.results()[s];
