@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "diagrams/controller_loop.h"
 #include "diagrams/operator_command_source.h"
 #include "diagrams/walking_log_vector.h"
 #include "gait/gait_library.h"
@@ -107,31 +108,20 @@ WalkingSimulation MakeWalkingSimulation(const WalkingSimulationConfig& config) {
   WalkingSimulation sim;
   DiagramBuilder builder("walking_simulation");
   auto* plant = builder.AddSystem<plants::MarloPlant>(robot, *terrain, plant_options, "plant");
-  auto* controller = builder.AddSystem(MakeWalkingController(config.controller));
-  auto* operator_source = builder.AddSystem<OperatorCommandSource>(config.speed_profile);
+  const ControllerLoop loop =
+      AddControllerLoop(builder, config.controller, config.speed_profile, config.log_period,
+                        terrain, plant->sensors_output(), plant->motor_torque_input());
   std::vector<PushEvent> pushes;
   for (const Push& push : config.pushes) pushes.push_back({push.start, push.duration, push.force});
   auto* disturbance = builder.AddSystem<PushDisturbance>("push", pushes);
-  auto* row = builder.AddSystem<WalkingLogVector>(terrain, 0.35);
-  auto* log = builder.AddSystem<VectorLogSink>("log", static_cast<int>(WalkingLogColumns().size()),
-                                               config.log_period, WalkingLogColumns());
-
-  builder.Connect(plant->sensors_output(), controller->GetInputPort("sensors"));
-  builder.Connect(operator_source->get_output_port(0), controller->GetInputPort("command"));
-  builder.Connect(controller->GetOutputPort("motor_torque"), plant->motor_torque_input());
   builder.Connect(disturbance->force_output(), plant->external_force_input());
-  builder.Connect(plant->ground_truth_output(), row->GetInputPort("ground_truth"));
-  builder.Connect(controller->GetOutputPort("control_state"), row->GetInputPort("control_state"));
-  builder.Connect(controller->GetOutputPort("motor_torque"), row->GetInputPort("motor_torque"));
-  builder.Connect(operator_source->get_output_port(0), row->GetInputPort("command"));
-  builder.Connect(disturbance->force_output(), row->GetInputPort("push"));
-  builder.Connect(row->get_output_port(0), log->get_input_port(0));
+  builder.Connect(plant->ground_truth_output(), loop.log_row->GetInputPort("ground_truth"));
+  builder.Connect(disturbance->force_output(), loop.log_row->GetInputPort("push"));
   builder.ExportOutput(plant->ground_truth_output(), "ground_truth");
-  builder.ExportOutput(controller->GetOutputPort("supervisor_status"), "supervisor_status");
 
   sim.plant = plant;
-  sim.controller = controller;
-  sim.log = log;
+  sim.controller = loop.controller;
+  sim.log = loop.log;
   sim.initial_pose = InitialPose(robot, *terrain, InitialStateLibrary(config),
                                  config.speed_profile.front().speed, plant_options.planar);
   sim.diagram = builder.Build();

@@ -1,0 +1,35 @@
+#include "diagrams/controller_loop.h"
+
+#include "diagrams/operator_command_source.h"
+#include "diagrams/walking_log_vector.h"
+
+namespace marlo::diagrams {
+
+ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
+                                 const WalkingControllerConfig& controller,
+                                 const std::vector<SpeedSegment>& speed_profile, double log_period,
+                                 std::shared_ptr<const plants::Terrain> terrain,
+                                 const systems::OutputPort& sensors,
+                                 const systems::InputPort& motor_torque) {
+  ControllerLoop loop;
+  loop.controller = builder.AddSystem(MakeWalkingController(controller));
+  loop.operator_source = builder.AddSystem<OperatorCommandSource>(speed_profile);
+  loop.log_row = builder.AddSystem<WalkingLogVector>(std::move(terrain), 0.35);
+  loop.log = builder.AddSystem<systems::VectorLogSink>(
+      "log", static_cast<int>(WalkingLogColumns().size()), log_period, WalkingLogColumns());
+
+  const auto& command = loop.operator_source->get_output_port(0);
+  const auto& torque = loop.controller->GetOutputPort("motor_torque");
+  builder.Connect(sensors, loop.controller->GetInputPort("sensors"));
+  builder.Connect(command, loop.controller->GetInputPort("command"));
+  builder.Connect(torque, motor_torque);
+  builder.Connect(loop.controller->GetOutputPort("control_state"),
+                  loop.log_row->GetInputPort("control_state"));
+  builder.Connect(torque, loop.log_row->GetInputPort("motor_torque"));
+  builder.Connect(command, loop.log_row->GetInputPort("command"));
+  builder.Connect(loop.log_row->get_output_port(0), loop.log->get_input_port(0));
+  builder.ExportOutput(loop.controller->GetOutputPort("supervisor_status"), "supervisor_status");
+  return loop;
+}
+
+}  // namespace marlo::diagrams

@@ -1,0 +1,46 @@
+#pragma once
+// The part of a walking diagram that does not depend on what the controller
+// drives: the walking controller, the operator command source, the log row
+// and its sink, wired to a robot side that offers a sensor output and a motor
+// torque input (the Simbody plant or the hardware I/O block). The simulation
+// and the hardware diagram both build on it, so they cannot wire the
+// controller differently.
+//
+//   speed profile --> command --+------------------------------+
+//                               v                              v
+//   sensors --> [ WalkingController ] --motor_torque--> robot   [ WalkingLogVector ] --> [ log ]
+//                       |  control_state, motor_torque --------^
+//                       +--> supervisor_status (exported)
+
+#include <memory>
+#include <vector>
+
+#include "diagrams/walking_controller.h"
+#include "diagrams/walking_simulation.h"
+#include "plants/terrain/terrain.h"
+#include "systems/framework/diagram_builder.h"
+#include "systems/primitives/vector_log_sink.h"
+
+namespace marlo::diagrams {
+
+class OperatorCommandSource;
+class WalkingLogVector;
+
+struct ControllerLoop {
+  systems::Diagram* controller = nullptr;
+  OperatorCommandSource* operator_source = nullptr;
+  WalkingLogVector* log_row = nullptr;  // its ground_truth and push inputs are the caller's
+  systems::VectorLogSink* log = nullptr;
+};
+
+// Adds the blocks to `builder` and connects them to `sensors` and
+// `motor_torque`; exports "supervisor_status". `terrain` may be null (no
+// terrain column in the log).
+ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
+                                 const WalkingControllerConfig& controller,
+                                 const std::vector<SpeedSegment>& speed_profile, double log_period,
+                                 std::shared_ptr<const plants::Terrain> terrain,
+                                 const systems::OutputPort& sensors,
+                                 const systems::InputPort& motor_torque);
+
+}  // namespace marlo::diagrams
