@@ -234,10 +234,7 @@ BuildSummary BuildGaitLibrary(const plants::RobotDescription& robot, const GaitS
           const GaitRecord* from = FindPeriodic(periodic, task.from_speed, task.terrain_height);
           const GaitRecord* to = FindPeriodic(periodic, task.to_speed, task.terrain_height);
           StepState initial{from->q0, from->qdot0};
-          initial.q[kTheta] += task.perturbation.d_theta;
-          initial.dq[kTheta] += task.perturbation.d_theta_rate;
-          initial.dq[kStanceLegAngle] += task.perturbation.d_stance_leg_rate;
-          initial.dq[kSwingLegAngle] += task.perturbation.d_swing_leg_rate;
+          task.perturbation.ApplyTo(initial.q, initial.dq);
           const StepState target{to->q0, to->qdot0};
           const int steps = spec.steps;
           constexpr int kStride = GaitOptimizer::kPeriodicDecisionSize;

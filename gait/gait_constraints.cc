@@ -84,8 +84,13 @@ ConstraintMargins EvaluateMargins(const std::vector<StepSample>& samples,
   } else {
     m[kMarginPeriodicity] = limits.equality_tolerance;
   }
+  // A NaN or an infinitely violated margin (a pulling ground force or
+  // impulse: no friction cone holds) becomes the most negative finite
+  // number, so that the failure log (JSON, no infinities) can hold the record.
   for (double& v : m) {
-    if (std::isnan(v)) v = -std::numeric_limits<double>::infinity();
+    if (std::isnan(v) || v == -std::numeric_limits<double>::infinity()) {
+      v = std::numeric_limits<double>::lowest();
+    }
   }
   return m;
 }

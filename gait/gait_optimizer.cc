@@ -230,6 +230,11 @@ bool Converged(nlopt_result r) {
          r == NLOPT_ROUNDOFF_LIMITED;
 }
 
+// What one step adds to the objective.
+double StepObjective(const StepResult& step, const OptimizerOptions& options) {
+  return step.cost + options.torso_pitch_weight * step.torso_pitch_integral;
+}
+
 // ---------------------------------------------------------------------------
 // The periodic problem.
 
@@ -252,7 +257,7 @@ class PeriodicProblem : public Problem {
         simulator_.ActuatedGait(start.q, start.dq, GaitOptimizer::FreeFromDecision(x, 2), period);
     simulator_.Simulate(start.q, start.dq, gait_, step_);
     if (!step_.finite) return false;
-    v.f = step_.cost;
+    v.f = StepObjective(step_, owner_.options());
     const StepSample& end = step_.samples.back();
     v.eq[0] = end.q[kTheta] - x[0];
     v.eq[1] = end.dq[kTheta] - x[1];
@@ -333,7 +338,7 @@ class MultiStepProblem : public Problem {
           simulator_.ActuatedGait(state.q, state.dq, GaitOptimizer::FreeFromDecision(y, 2), period);
       simulator_.Simulate(state.q, state.dq, gaits_[s], results_[s]);
       if (!results_[s].finite) return false;
-      v.f += results_[s].cost;
+      v.f += StepObjective(results_[s], owner_.options());
       const StepSample& end = results_[s].samples.back();
       v.eq[10 + 3 * s] = end.q[kTheta] - y[0];
       v.eq[11 + 3 * s] = end.dq[kTheta] - y[1];

@@ -59,6 +59,12 @@ struct OptimizerOptions {
   double central_step = 6e-6;
   double forward_step = 1.5e-8;
   GaitLimits limits;
+  // Objective = sum over steps of (cost + torso_pitch_weight * integral of
+  // theta^2 dt), in (N m)^2 / rad^2. Without it the torque-optimal gaits lean
+  // the torso onto its bound, one way for v >= 0 and the other for v < 0, so
+  // the periodic family jumps at v = 0 (docs/gait-design.md). The records'
+  // `cost` stays the torque integral alone.
+  double torso_pitch_weight = 0;
   double step_duration = kStepDuration;
   // Multi-step problems: SLSQP restarts from an infeasible "converged" point.
   int multi_step_restarts = 6;

@@ -37,7 +37,8 @@ class SpecReader : public YamlSpecReader {
 
   void Optimizer(const YAML::Node& n, OptimizerOptions& o) const {
     OnlyKeys(n, "optimizer",
-             {"rk4_steps", "derivatives", "backoff", "max_evaluations", "ftol_rel", "xtol_rel"});
+             {"rk4_steps", "derivatives", "backoff", "max_evaluations", "ftol_rel", "xtol_rel",
+              "torso_pitch_weight"});
     if (n["rk4_steps"]) {
       o.rk4_steps = Integer(n["rk4_steps"], "optimizer.rk4_steps", 4, 1000);
       if (o.rk4_steps % 4) Fail("optimizer.rk4_steps", "expected a multiple of 4");
@@ -58,6 +59,10 @@ class SpecReader : public YamlSpecReader {
     }
     if (n["ftol_rel"]) o.ftol_rel = Number(n["ftol_rel"], "optimizer.ftol_rel", 0, 1);
     if (n["xtol_rel"]) o.xtol_rel = Number(n["xtol_rel"], "optimizer.xtol_rel", 0, 1);
+    if (n["torso_pitch_weight"]) {
+      o.torso_pitch_weight =
+          Number(n["torso_pitch_weight"], "optimizer.torso_pitch_weight", 0, 1e6);
+    }
   }
 };
 
@@ -76,6 +81,9 @@ Json OptimizerJson(const OptimizerOptions& o) {
   j["max_evaluations"] = o.max_evaluations;
   j["ftol_rel"] = o.ftol_rel;
   j["xtol_rel"] = o.xtol_rel;
+  // Written only when used, so that libraries built before the term existed
+  // keep their canonical spec (resume and merge compare it).
+  if (o.torso_pitch_weight != 0) j["torso_pitch_weight"] = o.torso_pitch_weight;
   return j;
 }
 

@@ -27,24 +27,13 @@
 
 #include "gait/gait_optimizer.h"
 #include "gait/spec_error.h"
+#include "gait/state_perturbation.h"
 
 namespace marlo::gait {
-
 
 struct GridAxis {
   double min = 0, max = 0, step = 0;
   std::vector<double> Values() const;
-};
-
-// A perturbation of a periodic gait's initial (post-impact) state, radians.
-struct StatePerturbation {
-  double d_theta = 0;            // torso pitch, rad (the robot turns about the stance foot)
-  double d_theta_rate = 0;       // rad/s
-  double d_stance_leg_rate = 0;  // rad/s, on qLA_stance
-  double d_swing_leg_rate = 0;   // rad/s, on qLA_swing
-  bool is_zero() const {
-    return d_theta == 0 && d_theta_rate == 0 && d_stance_leg_rate == 0 && d_swing_leg_rate == 0;
-  }
 };
 
 struct GaitSpec {

@@ -119,12 +119,14 @@ void HzdStepSimulator::Simulate(const Vector5d& q0, const Vector5d& dq0, const B
   result.impact = model_.Impact(result.q_minus, result.dq_minus);
 
   // Simpson's rule on the nodes.
-  double integral = 0;
+  double integral = 0, pitch_integral = 0;
   for (int k = 0; k <= n; ++k) {
     const double w = (k == 0 || k == n) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
     integral += w * result.samples[k].u.squaredNorm();
+    pitch_integral += w * result.samples[k].q[kTheta] * result.samples[k].q[kTheta];
   }
   result.cost = integral * dt / 3.0;
+  result.torso_pitch_integral = pitch_integral * dt / 3.0;
   result.finite = result.impact.dq.allFinite() && std::isfinite(result.cost);
 }
 

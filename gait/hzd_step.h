@@ -38,9 +38,10 @@ struct StepResult {
   std::vector<StepSample> samples;      // at t_k = k T / N, k = 0..N
   Vector5d q_minus = Vector5d::Zero();  // just before touchdown
   Vector5d dq_minus = Vector5d::Zero();
-  plants::ImpactResult impact;  // relabelled post-impact state and impulse
-  double cost = 0;              // integral of |u|^2 dt over the step (Simpson)
-  bool finite = true;           // false if the integration blew up
+  plants::ImpactResult impact;      // relabelled post-impact state and impulse
+  double cost = 0;                  // integral of |u|^2 dt over the step (Simpson)
+  double torso_pitch_integral = 0;  // integral of theta^2 dt over the step (Simpson)
+  bool finite = true;               // false if the integration blew up
 };
 
 // Simulates steps on the HZD. Holds a reference to the model (one per thread:

@@ -1,6 +1,7 @@
 marlo_add_test(gait_test
   SOURCES
     bezier_test.cc
+    gait_constraints_test.cc
     gait_library_test.cc
     gait_spec_test.cc
     gait_optimizer_test.cc

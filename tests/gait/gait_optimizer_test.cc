@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 
 #include "gait/gait_library.h"
@@ -114,6 +115,36 @@ TEST_F(GaitOptimizerTest, ImpossibleGaitIsReportedNotSolved) {
   EXPECT_FALSE(s.status.empty());
   for (const GaitRecord& r : s.records) EXPECT_EQ(r.status, s.status);
   EXPECT_THROW(limited.SolvePeriodic(NAN, 0.0), std::invalid_argument);
+}
+
+TEST_F(GaitOptimizerTest, TorsoPitchCostMakesTheFamilyContinuousThroughStandstill) {
+  // Without the torso-pitch term the torque-optimal gaits lean onto the
+  // 0.2 rad bound, one way for v < 0 and the other for v > 0: the gaits at
+  // -0.1 and +0.1 m/s are far apart. With it the lean stays small and they
+  // are neighbours (docs/gait-design.md, "The periodic family").
+  auto gap_and_lean = [&](double weight) {
+    OptimizerOptions options;
+    options.torso_pitch_weight = weight;
+    const GaitOptimizer optimizer(*model_, options);
+    const GaitSolution back = optimizer.SolvePeriodic(-0.1, 0.0);
+    const GaitSolution forth = optimizer.SolvePeriodic(0.1, 0.0, &back.decision);
+    EXPECT_TRUE(back.valid) << back.status;
+    EXPECT_TRUE(forth.valid) << forth.status;
+    const GaitRecord& a = back.records.at(0);
+    const GaitRecord& b = forth.records.at(0);
+    // The torso's set (alpha[0..5]): its lean flips with the branch.
+    const double gap = (a.alpha.head<6>() - b.alpha.head<6>()).cwiseAbs().maxCoeff();
+    const double margin = std::min(a.margins[kMarginTorsoPitch], b.margins[kMarginTorsoPitch]);
+    return std::pair{gap, margin};
+  };
+  const auto [gap_plain, margin_plain] = gap_and_lean(0.0);
+  const auto [gap_weighted, margin_weighted] = gap_and_lean(1000.0);
+  EXPECT_LT(margin_plain, 0.01);     // on the bound
+  EXPECT_GT(gap_plain, 0.2);         // rad: different branches
+  EXPECT_GT(margin_weighted, 0.15);  // within 3 deg of upright
+  EXPECT_LT(gap_weighted, 0.02);     // rad
+  std::cout << "torso set gap " << gap_plain << " -> " << gap_weighted << " rad, torso margin "
+            << margin_plain << " -> " << margin_weighted << " rad\n";
 }
 
 TEST_F(GaitOptimizerTest, MultiStepRefusesAWrongSizedStart) {

@@ -85,6 +85,22 @@ TEST(GaitSpecTest, ErrorsNameTheKey) {
   EXPECT_THROW(LoadGaitSpec("/nonexistent/spec.yaml"), SpecError);
 }
 
+TEST(GaitSpecTest, TorsoPitchWeightIsReadAndKeptInTheCanonicalSpec) {
+  const std::string grid =
+      "kind: periodic_grid\nspeed: {min: 0, max: 1, step: 0.5}\n"
+      "terrain_height: {min: 0, max: 0, step: 0.1}\n";
+  const GaitSpec plain = ParseGaitSpec(grid, "spec.yaml");
+  EXPECT_EQ(plain.optimizer.torso_pitch_weight, 0);
+  // Absent when unused, so libraries built without the term keep their spec.
+  EXPECT_EQ(plain.ToJson().find("torso_pitch_weight"), std::string::npos);
+  const GaitSpec weighted =
+      ParseGaitSpec(grid + "optimizer: {torso_pitch_weight: 1000}\n", "spec.yaml");
+  EXPECT_EQ(weighted.optimizer.torso_pitch_weight, 1000);
+  EXPECT_NE(weighted.ToJson().find("\"torso_pitch_weight\":1000"), std::string::npos);
+  EXPECT_EQ(ErrorOf(grid + "optimizer: {torso_pitch_weight: -1}\n"),
+            "spec.yaml: 'optimizer.torso_pitch_weight': expected a value in [0, 1e+06], found -1");
+}
+
 TEST(GaitSpecTest, TransitionSpecExpandsPairsTimesStarts) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("marlo_gait_spec_test_" + std::to_string(::getpid()));
