@@ -29,6 +29,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   DiagramBuilder builder("walking_controller");
   StateEstimatorConfig estimator_config;
   estimator_config.period = config.period;
+  estimator_config.initial_step_speed = config.initial_step_speed;
   estimator_config.upper_segment = geometry.thigh_length;
   estimator_config.lower_segment = geometry.lower_leg_length;
   auto* estimator = builder.AddSystem<StateEstimator>(estimator_config);
@@ -37,6 +38,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   auto* terrain = builder.AddSystem<TerrainEstimator>(terrain_config);
   GaitPolicyConfig policy_config;
   policy_config.speed_regulation_gain = config.speed_regulation_gain;
+  policy_config.max_speed_change = config.max_speed_change;
   auto* policy = builder.AddSystem<GaitPolicy>(regressor, policy_config);
   GaitSupervisorConfig supervisor_config;
   supervisor_config.period = config.period;
@@ -47,6 +49,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   tracker_config.leg_torque_limit = model->motor_torque_limit();
   tracker_config.foot_placement_gain = config.foot_placement_gain;
   tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
+  tracker_config.swing_extension_rate = config.swing_extension_rate;
   if (!config.planar) {
     // The lateral block owns the hips while walking (the tracker still
     // damps them in the safe mode).

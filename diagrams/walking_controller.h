@@ -14,6 +14,7 @@
 //                      +------------------------------------------------+
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -26,16 +27,23 @@ struct WalkingControllerConfig {
   std::filesystem::path urdf;    // the robot model (the tracker's rigid model)
   std::filesystem::path policy;  // a gait library or a learned policy file
   double period = 1e-3;          // s, the control rate
-  bool planar = true;            // planar: hips held at zero; 3D adds foot placement
+  // The speed of the walk the controller starts in, if known (StateEstimator):
+  // a simulation starts on a periodic gait. NaN: unknown (the robot).
+  double initial_step_speed = std::numeric_limits<double>::quiet_NaN();
+  bool planar = true;  // planar: hips held at zero; 3D adds foot placement
   // GaitPolicy: the speed feature moves this fraction from the last step's
   // speed towards the command (systems/policy/gait_policy.h).
   double speed_regulation_gain = 1.0;
+  // ... and by at most this much per step (m/s; infinity: no limit).
+  double max_speed_change = 0.4;
   // GaitSupervisor: step-to-step sagittal foot placement, rad of swing-leg
   // angle per m/s of last-step speed error (gait_supervisor.h).
   double step_foot_placement_gain = 0.0;
   // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
   double foot_placement_gain = 0.6;
   double foot_placement_max_offset = 0.2;  // rad, the correction's bound
+  // HzdTracker: the swing knee opens at this rate past T until touchdown (rad/s).
+  double swing_extension_rate = 4.0;
   // 3D only: the hip abduction control (systems/controllers/lateral_foot_placement.h);
   // the planar controller holds the hips at zero instead.
   systems::LateralFootPlacementConfig lateral;

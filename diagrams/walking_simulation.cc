@@ -31,8 +31,15 @@ std::filesystem::path InitialStateLibrary(const WalkingSimulationConfig& config)
 // bracket it (as the interpolation policy does with alpha; starting from a
 // neighbouring gait's state instead makes a transient the controller may not
 // survive), placed with its stance (right) foot on the terrain at x = 0.
+// The gait whose post-impact state a walk starts in.
+double StartingGaitSpeed(const WalkingSimulationConfig& config) {
+  return std::isfinite(config.initial_gait_speed) ? config.initial_gait_speed
+                                                  : config.speed_profile.front().speed;
+}
+
 plants::MarloPose InitialPose(const plants::RobotDescription& robot, const plants::Terrain& terrain,
-                              const std::filesystem::path& library, double speed, bool planar) {
+                              const std::filesystem::path& library, double speed, bool planar,
+                              const gait::StatePerturbation& perturbation) {
   const gait::GaitLibrary gaits = gait::LoadGaitLibrary(library);
   const gait::GaitRecord* below = nullptr;
   const gait::GaitRecord* above = nullptr;
@@ -53,8 +60,9 @@ plants::MarloPose InitialPose(const plants::RobotDescription& robot, const plant
   }
   const double v0 = below->features.commanded_speed, v1 = above->features.commanded_speed;
   const double w = v1 > v0 ? (speed - v0) / (v1 - v0) : 0.0;
-  const plants::PlanarVector q = (1 - w) * below->q0 + w * above->q0;
-  const plants::PlanarVector dq = (1 - w) * below->qdot0 + w * above->qdot0;
+  plants::PlanarVector q = (1 - w) * below->q0 + w * above->q0;
+  plants::PlanarVector dq = (1 - w) * below->qdot0 + w * above->qdot0;
+  perturbation.ApplyTo(q, dq);
   const plants::PlanarRigidModel model(robot);
   const plants::MotorVector angles = plants::PlanarRigidModel::MotorAngles(q);
   const plants::MotorVector rates = plants::PlanarRigidModel::MotorAngles(dq);
@@ -122,8 +130,9 @@ WalkingSimulation MakeWalkingSimulation(const WalkingSimulationConfig& config) {
   sim.plant = plant;
   sim.controller = loop.controller;
   sim.log = loop.log;
-  sim.initial_pose = InitialPose(robot, *terrain, InitialStateLibrary(config),
-                                 config.speed_profile.front().speed, plant_options.planar);
+  sim.initial_pose =
+      InitialPose(robot, *terrain, InitialStateLibrary(config), StartingGaitSpeed(config),
+                  plant_options.planar, config.initial_perturbation);
   sim.diagram = builder.Build();
   return sim;
 }
@@ -134,8 +143,8 @@ plants::MarloPose InitialWalkingPose(const WalkingSimulationConfig& config) {
         "WalkingSimulationConfig: speed_profile needs at least one segment");
   }
   return InitialPose(plants::LoadRobotDescription(config.controller.urdf), config.terrain,
-                     InitialStateLibrary(config), config.speed_profile.front().speed,
-                     config.controller.planar);
+                     InitialStateLibrary(config), StartingGaitSpeed(config),
+                     config.controller.planar, config.initial_perturbation);
 }
 
 }  // namespace marlo::diagrams

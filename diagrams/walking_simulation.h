@@ -12,10 +12,12 @@
 //   [ PushDisturbance ] --external_force-------------------------+   log sinks <+
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <vector>
 
 #include "diagrams/walking_controller.h"
+#include "gait/state_perturbation.h"
 #include "plants/simbody/marlo_plant.h"
 #include "plants/simbody/marlo_plant_options.h"
 #include "plants/terrain/terrain.h"
@@ -49,6 +51,13 @@ struct WalkingSimulationConfig {
   // controller's policy when it is a gait library (.jsonl), else the shipped
   // models/gaits/train_periodic.jsonl next to the URDF's models folder.
   std::filesystem::path initial_state_library;
+  // Added to the initial gait's post-impact state (a perturbed start, as the
+  // perturbed transition gaits start: gait/state_perturbation.h).
+  gait::StatePerturbation initial_perturbation;
+  // The speed of the periodic gait the walk starts on; NaN: the first
+  // commanded speed's. (Tell the controller too:
+  // controller.initial_step_speed.)
+  double initial_gait_speed = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The log's columns after "time" (which the log sink adds first), in order

@@ -1,16 +1,19 @@
 #include "apps/marlo_learn/results_report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "apps/common/gnuplot_figure.h"
 #include "apps/marlo_learn/policy_test_report.h"
 #include "apps/marlo_sim/scenario.h"
 #include "apps/marlo_sim/scenario_runner.h"
+#include "gait/gait_library.h"
 #include "systems/framework/atomic_file.h"
 
 namespace marlo::apps {
@@ -143,6 +146,81 @@ std::string RunRow(const Run& run) {
   return "| " + run.label + " | " + (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") +
          " | " + Fixed(s.distance_m, 1) + " | " + std::to_string(s.steps) + " | " +
          Fixed(s.speed_rmse_mps, 3) + " | " + Fixed(s.max_motor_torque_nm, 2) + " |";
+}
+
+// The speed of every step a run completed (v_measured where the step
+// counter moves), in order.
+std::vector<double> StepSpeeds(const Run& run) {
+  const auto& cols = run.result.log_columns;
+  const int step = Column(cols, "step"), v_meas = Column(cols, "v_measured");
+  std::vector<double> speeds;
+  const auto& log = run.result.log;
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    if (log.values[i][step] != log.values[i - 1][step]) speeds.push_back(log.values[i][v_meas]);
+  }
+  return speeds;
+}
+
+// Steps until every later step's speed is within `band` of `target` (the
+// first step is step 1); -1 if the last step is still outside or it fell.
+int StepsToConverge(const std::vector<double>& speeds, double target, double band, bool fell) {
+  if (fell || speeds.empty() || std::abs(speeds.back() - target) >= band) return -1;
+  int k = static_cast<int>(speeds.size());
+  while (k > 0 && std::abs(speeds[k - 1] - target) < band) --k;
+  return k + 1;
+}
+
+// A perturbed testing transition: its start and the optimal gait's steps.
+struct PerturbedStart {
+  std::string id;
+  double from = 0, to = 0;
+  gait::StatePerturbation perturbation;
+  double size = 0;                    // largest of |component| / the paper's largest
+  std::vector<double> optimal_steps;  // the optimal gait's step speeds (steps 1, 2)
+};
+
+// The `count` largest perturbations of a transition testing library
+// (relative to the paper's largest: 15 deg, 34 deg/s, 114 deg/s), ties
+// broken by the smaller speed change and then the higher target speed.
+std::vector<PerturbedStart> LargestPerturbations(const fs::path& library, std::size_t count) {
+  const gait::GaitLibrary gaits = gait::LoadGaitLibrary(library);
+  const auto spec = nlohmann::json::parse(gaits.spec_json);
+  if (!spec.contains("perturbations_rad")) return {};
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  std::map<std::string, PerturbedStart> by_task;
+  for (const gait::GaitRecord& r : gaits.records) {
+    if (r.kind != gait::GaitKind::kPerturbed) continue;
+    const std::string task = r.id.substr(0, r.id.rfind('/'));
+    PerturbedStart& p = by_task[task];
+    if (r.step_index == 0) {
+      const auto& q = spec["perturbations_rad"].at(static_cast<std::size_t>(r.perturbation_index));
+      p.id = task;
+      p.from = r.features.previous_step_speed;
+      p.to = r.features.commanded_speed;
+      p.perturbation.d_theta = q["d_theta"].get<double>();
+      p.perturbation.d_theta_rate = q["d_theta_rate"].get<double>();
+      p.perturbation.d_stance_leg_rate = q["d_stance_leg_rate"].get<double>();
+      p.perturbation.d_swing_leg_rate = q["d_swing_leg_rate"].get<double>();
+      p.size = std::max({std::abs(p.perturbation.d_theta) / (15 * kDeg),
+                         std::abs(p.perturbation.d_theta_rate) / (34 * kDeg),
+                         std::abs(p.perturbation.d_stance_leg_rate) / (34 * kDeg),
+                         std::abs(p.perturbation.d_swing_leg_rate) / (114 * kDeg)});
+    } else {
+      p.optimal_steps.push_back(r.features.previous_step_speed);
+    }
+  }
+  std::vector<PerturbedStart> all;
+  for (auto& [task, p] : by_task) {
+    if (!p.id.empty()) all.push_back(p);
+  }
+  std::stable_sort(all.begin(), all.end(), [](const PerturbedStart& a, const PerturbedStart& b) {
+    if (a.size != b.size) return a.size > b.size;
+    const double da = std::abs(a.to - a.from), db = std::abs(b.to - b.from);
+    if (std::abs(da - db) > 1e-9) return da < db;
+    return a.to > b.to;
+  });
+  if (all.size() > count) all.resize(count);
+  return all;
 }
 
 }  // namespace
@@ -362,11 +440,62 @@ int WriteResultsReport(const ResultsReportOptions& options) {
       md << "\n![slopes](images/results_slopes.png)\n";
     }
   }
+  // 5. Recovery from the largest testing perturbations.
+  std::printf("perturbations\n");
+  const fs::path test_transitions = models / "gaits/test_transition.jsonl";
+  const std::vector<PerturbedStart> starts = fs::exists(test_transitions)
+                                                 ? LargestPerturbations(test_transitions, 3)
+                                                 : std::vector<PerturbedStart>{};
+  constexpr double kConvergedBand = 0.05;  // m/s
+  const double recovery_run = options.quick ? 3.0 : 8.0;
   md << "\n## 5. Recovery from initial-state perturbations (Fig. 8)\n\n"
-     << "Not simulated yet: the paper starts the robot from the largest testing perturbations "
-        "and counts the steps to converge against the optimal three-step transition gait. The "
-        "transition libraries exist (models/gaits/*_transition.jsonl); the transition policy's "
-        "fit to the testing transitions is in section 1.\n";
+     << "The three largest perturbations of the transition testing set (relative to the "
+        "paper's largest: 15 deg, 34 deg/s, 114 deg/s), each a start on the periodic gait at "
+        "v_from with its initial state perturbed, commanded v_to (scenario keys "
+        "`initial_gait_speed`, `initial_perturbation`). Steps to converge: the step after which "
+        "every step's average speed is within "
+     << Fixed(kConvergedBand, 2)
+     << " m/s of v_to (-1: not by the end of the run, or it fell). The optimal three-step "
+        "transition gait reaches the periodic gait at v_to after 3 steps by construction; the "
+        "paper: the transition policy needs at most one step more.\n\n"
+     << "| start | policy | fell | steps to converge | step speeds (m/s) |\n"
+     << "|---|---|---|---|---|\n";
+  constexpr double kRad = 180.0 / 3.14159265358979323846;
+  for (const PerturbedStart& start : starts) {
+    std::string optimal;
+    for (double v : start.optimal_steps) optimal += Fixed(v, 2) + " ";
+    md << "| " << start.id << " | optimal (3 steps) | | 3 | " << optimal << "then "
+       << Fixed(start.to, 2) << " |\n";
+    for (const auto& name : {std::string("speed_li"), std::string("transition_nn"),
+                             std::string("transition_svr"), std::string("unified_nn")}) {
+      if (policy(name).empty()) continue;
+      std::ostringstream yaml;
+      yaml << "description: " << start.id << " with " << name
+           << "\nplant: planar\nduration: " << recovery_run
+           << "\nterrain_file: terrains/flat.yaml\nspeed: " << start.to
+           << "\ninitial_gait_speed: " << start.from
+           << "\ninitial_perturbation: {d_theta: " << start.perturbation.d_theta * kRad
+           << ", d_theta_rate: " << start.perturbation.d_theta_rate * kRad
+           << ", d_stance_leg_rate: " << start.perturbation.d_stance_leg_rate * kRad
+           << ", d_swing_leg_rate: " << start.perturbation.d_swing_leg_rate * kRad
+           << "}\npolicy: " << policy(name).string() << "\n";
+      std::string dir = start.id;
+      std::replace_if(
+          dir.begin(), dir.end(), [](char c) { return !std::isalnum(c); }, '_');
+      const Run run = Simulate(name + " " + start.id, yaml.str(), models,
+                               work / ("perturbed_" + name + "_" + dir));
+      const std::vector<double> speeds = StepSpeeds(run);
+      std::string shown;
+      for (std::size_t k = 0; k < std::min<std::size_t>(8, speeds.size()); ++k) {
+        shown += Fixed(speeds[k], 2) + " ";
+      }
+      const auto& s = run.result.summary;
+      md << "| " << start.id << " | " << name << " | "
+         << (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") << " | "
+         << StepsToConverge(speeds, start.to, kConvergedBand, s.fell) << " | " << shown << "|\n";
+    }
+  }
+  if (starts.empty()) md << "(no transition testing library with perturbations)\n";
   systems::WriteFileAtomically(options.out, md.str());
   std::printf("%s: written\n", options.out.c_str());
   return 0;

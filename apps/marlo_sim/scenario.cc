@@ -293,13 +293,18 @@ plants::IntegratorKind ReadIntegrator(const Reader& reader, const YAML::Node& no
 void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* scenario) {
   const std::string path = "controller";
   reader.RequireMap(map, path);
-  reader.CheckKeys(map, path,
-                   {"speed_regulation_gain", "foot_placement_gain", "foot_placement_max_offset",
-                    "step_foot_placement_gain"});
+  reader.CheckKeys(
+      map, path,
+      {"speed_regulation_gain", "max_speed_change", "foot_placement_gain",
+       "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate"});
   const auto at = [&](const char* key) { return path + "." + key; };
   if (map["speed_regulation_gain"]) {
     scenario->speed_regulation_gain =
         reader.Range(map["speed_regulation_gain"], at("speed_regulation_gain"), 0, 5, "");
+  }
+  if (map["max_speed_change"]) {
+    scenario->max_speed_change =
+        reader.Range(map["max_speed_change"], at("max_speed_change"), 0.01, 5, "m/s per step");
   }
   if (map["foot_placement_gain"]) {
     scenario->foot_placement_gain =
@@ -309,10 +314,31 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
     scenario->foot_placement_max_offset = reader.Range(
         map["foot_placement_max_offset"], at("foot_placement_max_offset"), 0, 0.6, "rad");
   }
+  if (map["swing_extension_rate"]) {
+    scenario->swing_extension_rate =
+        reader.Range(map["swing_extension_rate"], at("swing_extension_rate"), 0, 20, "rad/s");
+  }
   if (map["step_foot_placement_gain"]) {
     scenario->step_foot_placement_gain = reader.Range(
         map["step_foot_placement_gain"], at("step_foot_placement_gain"), 0, 5, "rad/(m/s)");
   }
+}
+
+// Degrees and degrees per second, as the gait specs' perturbations.
+gait::StatePerturbation ReadInitialPerturbation(const Reader& reader, const YAML::Node& map) {
+  const std::string path = "initial_perturbation";
+  reader.RequireMap(map, path);
+  reader.CheckKeys(map, path, {"d_theta", "d_theta_rate", "d_stance_leg_rate", "d_swing_leg_rate"});
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const auto read = [&](const char* key, double limit, const char* unit) {
+    return map[key] ? kDeg * reader.Range(map[key], path + "." + key, -limit, limit, unit) : 0.0;
+  };
+  gait::StatePerturbation p;
+  p.d_theta = read("d_theta", 30, "deg");
+  p.d_theta_rate = read("d_theta_rate", 300, "deg/s");
+  p.d_stance_leg_rate = read("d_stance_leg_rate", 300, "deg/s");
+  p.d_swing_leg_rate = read("d_swing_leg_rate", 300, "deg/s");
+  return p;
 }
 
 void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
@@ -384,10 +410,11 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
     throw ScenarioError(source_name + ": expected a mapping of scenario keys, found a " +
                         KindOf(root));
   }
-  reader.CheckKeys(root, "",
-                   {"description", "plant", "duration", "terrain", "terrain_file", "speed_profile",
-                    "speed", "pushes", "policy", "urdf", "plant_options", "log_period",
-                    "initial_speed", "seed", "controller"});
+  reader.CheckKeys(
+      root, "",
+      {"description", "plant", "duration", "terrain", "terrain_file", "speed_profile", "speed",
+       "pushes", "policy", "urdf", "plant_options", "log_period", "initial_speed",
+       "initial_perturbation", "initial_gait_speed", "seed", "controller"});
 
   Scenario scenario;
   if (root["description"]) scenario.description = reader.String(root["description"], "description");
@@ -457,6 +484,13 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
     scenario.initial_speed = reader.Range(root["initial_speed"], "initial_speed",
                                           -kMaxScenarioSpeed, kMaxScenarioSpeed, "m/s");
   }
+  if (root["initial_gait_speed"]) {
+    scenario.initial_gait_speed = reader.Range(root["initial_gait_speed"], "initial_gait_speed",
+                                               -kMaxScenarioSpeed, kMaxScenarioSpeed, "m/s");
+  }
+  if (root["initial_perturbation"]) {
+    scenario.initial_perturbation = ReadInitialPerturbation(reader, root["initial_perturbation"]);
+  }
   if (root["controller"]) ReadControllerGains(reader, root["controller"], &scenario);
   if (root["seed"]) {
     const YAML::Node node = root["seed"];
@@ -485,9 +519,17 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.policy = scenario.policy;
   config.controller.planar = scenario.planar;
   config.controller.speed_regulation_gain = scenario.speed_regulation_gain;
+  config.controller.max_speed_change = scenario.max_speed_change;
+  config.initial_perturbation = scenario.initial_perturbation;
+  // A run started on a named gait tells the estimator that speed: the first
+  // step's policy features are those of a walk at it, as in the transition
+  // gaits (otherwise the command stands in for it, as on the robot).
+  config.initial_gait_speed = scenario.initial_gait_speed;
+  config.controller.initial_step_speed = scenario.initial_gait_speed;
   config.controller.foot_placement_gain = scenario.foot_placement_gain;
   config.controller.foot_placement_max_offset = scenario.foot_placement_max_offset;
   config.controller.step_foot_placement_gain = scenario.step_foot_placement_gain;
+  config.controller.swing_extension_rate = scenario.swing_extension_rate;
   config.plant = scenario.plant_options;
   config.plant.planar = scenario.planar;
   config.terrain = scenario.terrain;

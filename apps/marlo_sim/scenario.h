@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,17 +47,22 @@ struct Scenario {
   plants::Terrain terrain = plants::Terrain::Flat();
   std::vector<diagrams::SpeedSegment> speed_profile{{0.0, 0.0}};  // starts at 0, increasing
   std::vector<diagrams::Push> pushes;
-  std::filesystem::path policy;             // resolved, existing
-  std::filesystem::path urdf;               // resolved, existing
-  plants::MarloPlantOptions plant_options;  // .planar follows `plant`
-  double log_period = 1e-3;                 // s
-  double initial_speed = 0;                 // m/s, forward speed of the initial state
-  std::uint64_t seed = 0;                   // for anything random in a run (none yet)
+  std::filesystem::path policy;                  // resolved, existing
+  std::filesystem::path urdf;                    // resolved, existing
+  plants::MarloPlantOptions plant_options;       // .planar follows `plant`
+  double log_period = 1e-3;                      // s
+  double initial_speed = 0;                      // m/s, forward speed of the initial state
+  gait::StatePerturbation initial_perturbation;  // of the initial state (rad, rad/s)
+  // The periodic gait the run starts on (m/s); NaN: the first commanded speed's.
+  double initial_gait_speed = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t seed = 0;  // for anything random in a run (none yet)
   // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
   double speed_regulation_gain = 1.0;
-  double foot_placement_gain = 0.6;       // rad per m/s, within the step
+  double max_speed_change = 0.4;           // m/s per step
+  double foot_placement_gain = 0.6;        // rad per m/s, within the step
   double foot_placement_max_offset = 0.2;  // rad
-  double step_foot_placement_gain = 0.0;  // rad per m/s, step to step
+  double step_foot_placement_gain = 0.0;   // rad per m/s, step to step
+  double swing_extension_rate = 4.0;       // rad/s of swing knee past T
 };
 
 // Limits the reader enforces (beyond the plant's own, which it mirrors).

@@ -73,6 +73,17 @@ void HzdTracker::Compute(const ControlState& state, const TrackerCommand& comman
                    -config_.foot_placement_max_offset, config_.foot_placement_max_offset);
     desired.q[gait::kSwingLegAngle] += offset * (basis[4] + basis[5]);
   }
+  const double late = state.time_in_step - config_.step_duration;
+  if (config_.swing_extension_rate != 0 && late > 0) {
+    const double knee = desired.q[gait::kSwingKneeAngle] - config_.swing_extension_rate * late;
+    if (knee > config_.knee_min) {
+      desired.q[gait::kSwingKneeAngle] = knee;
+      desired.qdot[gait::kSwingKneeAngle] = -config_.swing_extension_rate;
+    } else {
+      desired.q[gait::kSwingKneeAngle] =
+          std::min(config_.knee_min, desired.q[gait::kSwingKneeAngle]);
+    }
+  }
   Eigen::Vector4d y, dy, ddq_desired;
   for (int k = 0; k < 4; ++k) {
     const int j = enforced_[k];

@@ -57,8 +57,15 @@ struct HzdTrackerConfig {
   // smoothly towards touchdown. Clamped to +-max_offset.
   double foot_placement_gain = 0.6;        // rad per m/s
   double foot_placement_max_offset = 0.2;  // rad
-  double damping = 0.5;                    // motor-side N m per joint-side rad/s, safe mode
-  double leg_torque_limit = 5.0;           // motor side, N m
+  // Past T the Bezier is held, as in time-phase HZD controllers; a swing
+  // foot that has not touched down by then (a late step: the foot placed
+  // further out, or the robot slower than the gait) waits in the air. With a
+  // non-zero rate the swing knee keeps opening past T at this rate, rad/s
+  // (lengthening the leg towards the ground), down to knee_min.
+  double swing_extension_rate = 0.0;
+  double knee_min = 0.5236;       // rad, 30 deg: the gaits' lower knee bound
+  double damping = 0.5;           // motor-side N m per joint-side rad/s, safe mode
+  double leg_torque_limit = 5.0;  // motor side, N m
   double hip_torque_limit = 3.0;
   double leg_gear_ratio = 50.0;
   double hip_gear_ratio = 26.7;

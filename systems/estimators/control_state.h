@@ -43,6 +43,9 @@ struct ControlState {
   double stance_leg_angle_at_start = 0;  // theta + qLA_stance after the impact, rad
   double stance_leg_rate_at_start = 0;   // rad/s
   double previous_step_speed = 0;        // average forward speed of the last step, m/s
+  // False until a step has been measured (or the estimator was told the speed
+  // of the walk it starts in): the policy then takes the command instead.
+  bool previous_step_speed_known = false;
   // Swing-foot position relative to the old stance foot at the last touchdown
   // (x forward, z up): the step length and the step height.
   Eigen::Vector2d last_step = Eigen::Vector2d::Zero();

@@ -122,6 +122,10 @@ void StateEstimator::Update(const Context& context, State* next) const {
     memory.step_start_hip_x = -s.stance_foot.x();
     s.stance_leg_angle_at_start = s.q[0] + s.q[1];
     s.stance_leg_rate_at_start = s.dq[0] + s.dq[1];
+    if (std::isfinite(config_.initial_step_speed)) {
+      s.previous_step_speed = config_.initial_step_speed;
+      s.previous_step_speed_known = true;
+    }
   }
 
   if (memory.stale_ticks > config_.stale_after_ticks) {
@@ -142,6 +146,7 @@ void StateEstimator::Update(const Context& context, State* next) const {
     const double duration = std::max(s.time_in_step, config_.period);
     const double hip_x_end = -s.stance_foot.x();
     s.previous_step_speed = (hip_x_end - memory.step_start_hip_x) / duration;
+    s.previous_step_speed_known = true;
     s.last_step = s.swing_foot - s.stance_foot;
     s.stance_leg = swing;
     s.step_index += 1;

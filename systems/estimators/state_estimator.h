@@ -14,6 +14,8 @@
 // `touchdown_samples` consecutive ticks, once the step is at least
 // `min_step_fraction` x T old; then stance and swing swap.
 
+#include <limits>
+
 #include "systems/estimators/control_state.h"
 #include "systems/framework/leaf_system.h"
 
@@ -32,6 +34,10 @@ struct StateEstimatorConfig {
   double lower_segment = 0.5;  // m
   // Ticks without a new sequence number after which the data is stale.
   int stale_after_ticks = 20;
+  // The speed of the walk the robot starts in, if known (a simulation that
+  // starts on a periodic gait's state): the first step's previous-step speed.
+  // NaN: unknown until the first step is measured.
+  double initial_step_speed = std::numeric_limits<double>::quiet_NaN();
 };
 
 class StateEstimator final : public LeafSystem {

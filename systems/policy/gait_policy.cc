@@ -67,6 +67,11 @@ GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
                        const GaitPolicyConfig& config, std::string name)
     : LeafSystem(std::move(name)), regressor_(std::move(regressor)), config_(config) {
   if (!regressor_) throw std::invalid_argument("GaitPolicy '" + get_name() + "': null regressor");
+  if (!(config_.max_speed_change > 0)) {
+    throw std::invalid_argument("GaitPolicy '" + get_name() +
+                                "': max_speed_change must be positive (m/s per step), found " +
+                                std::to_string(config_.max_speed_change));
+  }
   if (regressor_->output_names() != AlphaNameList()) {
     throw std::invalid_argument("GaitPolicy '" + get_name() + "': the regressor's " +
                                 std::to_string(regressor_->num_outputs()) +
@@ -104,10 +109,11 @@ PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorComma
                                   const TerrainEstimate* terrain) const {
   PolicyStatus status;
   status.features.resize(static_cast<Eigen::Index>(features_.size()));
-  // Before the first touchdown no step has been measured: the walk is taken
-  // to start on the commanded speed's gait (as a simulation starts).
+  // Before the first touchdown no step has been measured: unless the
+  // estimator knows the speed of the walk it starts in, the walk is taken to
+  // start on the commanded speed's gait.
   const double previous_speed =
-      state.step_index == 0 ? command.target_speed : state.previous_step_speed;
+      state.previous_step_speed_known ? state.previous_step_speed : command.target_speed;
   for (std::size_t i = 0; i < features_.size(); ++i) {
     double value = 0;
     switch (features_[i]) {
@@ -121,9 +127,12 @@ PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorComma
         value = previous_speed;
         break;
       case Feature::kCommandedSpeed:
-        value = sees_previous_speed_ ? command.target_speed
-                                     : previous_speed + config_.speed_regulation_gain *
-                                                            (command.target_speed - previous_speed);
+        value =
+            sees_previous_speed_
+                ? command.target_speed
+                : previous_speed + std::clamp(config_.speed_regulation_gain *
+                                                  (command.target_speed - previous_speed),
+                                              -config_.max_speed_change, config_.max_speed_change);
         break;
       case Feature::kTerrainHeight:
         value = terrain ? terrain->step_height : 0.0;

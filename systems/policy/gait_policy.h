@@ -20,10 +20,13 @@
 // start), previous_step_speed, commanded_speed, terrain_height. When the
 // regressor does not see previous_step_speed (the interpolated libraries),
 // speed is regulated through the commanded_speed feature:
-//   commanded_speed = v_prev + k (v_cmd - v_prev),  k = speed_regulation_gain,
-// so the policy picks the gait between the present and the target speed.
+//   commanded_speed = v_prev + clamp(k (v_cmd - v_prev), -dv, dv),
+// k = speed_regulation_gain, dv = max_speed_change, so the policy picks the
+// gait between the present and the target speed, at most dv away from the
+// speed the robot walks at.
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +46,10 @@ struct PolicyStatus {
 
 struct GaitPolicyConfig {
   double speed_regulation_gain = 1.0;
+  // m/s per step. A periodic gait far from the robot's speed does not suit
+  // its state: from standing, the 1.0 m/s gait puts the swing foot 0.35 m
+  // ahead and the robot takes seconds to fall onto it (docs/walking-controller.md).
+  double max_speed_change = std::numeric_limits<double>::infinity();
 };
 
 // Loads a policy file (.json) or a gait library; throws naming the file.

@@ -91,19 +91,10 @@ std::string SpeedName(const ::testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Flat, ConstantSpeedAcceptance,
-                         ::testing::Values("0", "0.4", "-0.4", "0.8", "-0.8", "-1.2"), SpeedName);
-// Waits for the walking controller to track 1.2 m/s a little closer: with the
-// plant's fixed-step integrator (the default since 13:20 UTC, 2026-12-13) it
-// walks 20 s without falling with a steady error of -0.051 m/s (the limit is
-// 0.05); -1.2 m/s now passes at +0.048, where the error-controlled integrator
-// gave +0.0511 and -0.049 (docs/plant.md).
-INSTANTIATE_TEST_SUITE_P(DISABLED_Flat, ConstantSpeedAcceptance, ::testing::Values("1.2"),
+                         ::testing::Values("0", "0.4", "-0.4", "0.8", "-0.8", "1.2", "-1.2"),
                          SpeedName);
 
-// Waits for the 1.0 -> -0.5 m/s reversal: on the 11:00 UTC run the robot
-// tracked 0 m/s (steady error +0.036 m/s), then fell at 10.6 s, just after
-// the command went from 1.0 to -0.5 m/s (1.0 m/s segment: -2.44 m/s error).
-TEST(DISABLED_SpeedProfileAcceptance, TracksZeroOneMinusHalfZero) {
+TEST(SpeedProfileAcceptance, TracksZeroOneMinusHalfZero) {
   const RunSummary s = RunAcceptance("planar_speed_profile").summary;
   ASSERT_EQ(s.segments.size(), 4u);
   ExpectSteadySpeed(s);
@@ -132,9 +123,11 @@ TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
 
 INSTANTIATE_TEST_SUITE_P(WalkingAtHalfAMetrePerSecond, PushAcceptance,
                          ::testing::Values("backward"));
-// Waits for a controller that survives the forward push: with the walk at
-// 0.5 m/s started on its own gait the robot falls at 8.9 s, 0.5 s after the
-// 200 N forward push (8.0 to 8.35 s) ends.
+// Waits for a controller that survives the forward push: the robot falls at
+// 9.0 s, 0.65 s after the 200 N forward push (8.0 to 8.35 s) ends, its hips at
+// 2 m/s and the torso pitching forward with the leg motors saturated. With
+// `foot_placement_max_offset: 0.4` (0.2 by default) it survives both pushes,
+// but then falls where the 10 deg downhill begins (docs/walking-controller.md).
 INSTANTIATE_TEST_SUITE_P(DISABLED_WalkingAtHalfAMetrePerSecond, PushAcceptance,
                          ::testing::Values("forward"));
 
@@ -145,10 +138,7 @@ TEST_P(SlopeAcceptance, WalksOntoTheSlope) {
   EXPECT_GT(s.distance_m, 4.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10"));
-// Waits for the terrain policy to hold the uphill: the robot reaches the
-// 10 deg slope and falls on it after about 3 m.
-INSTANTIATE_TEST_SUITE_P(DISABLED_TenDegrees, SlopeAcceptance, ::testing::Values("up10"));
+INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10", "up10"));
 
 // The 3D plant: the planar gaits with the lateral foot-placement controller.
 // Heading is free (no yaw control), so only forward progress is asked of it.

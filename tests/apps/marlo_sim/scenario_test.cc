@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace marlo::sim {
@@ -161,8 +162,39 @@ TEST(ScenarioTest, ControllerGains) {
   EXPECT_EQ(config.controller.foot_placement_gain, 0.4);
   EXPECT_EQ(config.controller.step_foot_placement_gain, 0.1);
   EXPECT_EQ(config.controller.foot_placement_max_offset, 0.3);
+  EXPECT_EQ(defaults.max_speed_change, 0.4);
+  EXPECT_EQ(defaults.swing_extension_rate, 4.0);
+  EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {swing_extension_rate: 0}\n"))
+                .controller.swing_extension_rate,
+            0.0);
+  EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {max_speed_change: 0.3}\n"))
+                .controller.max_speed_change,
+            0.3);
+  ExpectError("controller: {max_speed_change: 0}\n", "controller.max_speed_change", "");
   ExpectError("controller: {speed_gain: 1}\n", "controller.speed_gain (line 1)", "unknown key");
   ExpectError("controller: {foot_placement_gain: 9}\n", "controller.foot_placement_gain", "");
+}
+
+TEST(ScenarioTest, InitialPerturbationInDegrees) {
+  EXPECT_TRUE(Parse("duration: 5\n").initial_perturbation.is_zero());
+  const Scenario s =
+      Parse("initial_perturbation: {d_theta: 2, d_theta_rate: -20, d_swing_leg_rate: 114}\n");
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  EXPECT_DOUBLE_EQ(s.initial_perturbation.d_theta, 2 * kDeg);
+  EXPECT_DOUBLE_EQ(s.initial_perturbation.d_theta_rate, -20 * kDeg);
+  EXPECT_DOUBLE_EQ(s.initial_perturbation.d_stance_leg_rate, 0);
+  EXPECT_DOUBLE_EQ(s.initial_perturbation.d_swing_leg_rate, 114 * kDeg);
+  EXPECT_DOUBLE_EQ(ToWalkingSimulationConfig(s).initial_perturbation.d_swing_leg_rate, 114 * kDeg);
+  ExpectError("initial_perturbation: {d_theta: 45}\n", "initial_perturbation.d_theta", "");
+  // Started on one gait, commanded another: the estimator is told the first.
+  EXPECT_TRUE(std::isnan(ToWalkingSimulationConfig(s).initial_gait_speed));
+  EXPECT_TRUE(std::isnan(ToWalkingSimulationConfig(s).controller.initial_step_speed));
+  const auto started = ToWalkingSimulationConfig(Parse("speed: 0.5\ninitial_gait_speed: 0.1\n"));
+  EXPECT_EQ(started.initial_gait_speed, 0.1);
+  EXPECT_EQ(started.controller.initial_step_speed, 0.1);
+  ExpectError("initial_gait_speed: 3\n", "initial_gait_speed", "");
+  ExpectError("initial_perturbation: {d_torso: 1}\n", "initial_perturbation.d_torso (line 1)",
+              "unknown key");
 }
 
 TEST(ScenarioTest, UnknownKeysAreErrors) {

@@ -61,6 +61,37 @@ TEST(HzdTrackerTest, InputOutputLinearizationRealizesTheDesiredAccelerations) {
   EXPECT_EQ(tracker.enforced(), (std::array<int, 4>{0, 2, 3, 4}));
 }
 
+TEST(HzdTrackerTest, OpensTheSwingKneePastTheStepDuration) {
+  HzdTrackerConfig config;
+  config.foot_placement_gain = 0;
+  config.swing_extension_rate = 4.0;
+  const HzdTracker tracker(Model(), config);
+  const TrackerCommand command = Command();
+  // The robot still at the gait's final pose after T: only the swing knee's
+  // target moves, opening at 4 rad/s from 1.2 rad, down to knee_min.
+  const auto error_at = [&](double t) {
+    ControlState state = OnTheGait(command, config.step_duration);
+    state.time_in_step = t;
+    Eigen::Matrix<double, 6, 1> torque;
+    Eigen::Vector4d error;
+    tracker.Compute(state, command, &torque, &error);
+    return error;
+  };
+  EXPECT_LT(error_at(0.35).cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::Vector4d late = error_at(0.40);
+  EXPECT_NEAR(late[3], 4.0 * 0.05, 1e-12);  // swing knee: q - q^d
+  EXPECT_LT(late.head<3>().cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(error_at(2.0)[3], 1.2 - config.knee_min, 1e-12);
+  config.swing_extension_rate = 0;  // held, as the Bezier is
+  const HzdTracker holding(Model(), config);
+  ControlState state = OnTheGait(command, config.step_duration);
+  state.time_in_step = 0.40;
+  Eigen::Matrix<double, 6, 1> torque;
+  Eigen::Vector4d error;
+  holding.Compute(state, command, &torque, &error);
+  EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(HzdTrackerTest, SaturatesSwapsLegsAndDamps) {
   HzdTracker tracker(Model());
   TrackerCommand command = Command();

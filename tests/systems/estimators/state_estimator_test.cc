@@ -61,6 +61,17 @@ TEST(StateEstimatorTest, MapsSensorsToThePapersCoordinates) {
   // The first message starts the first step: its features are set from it.
   EXPECT_EQ(s.step_index, 0);
   EXPECT_NEAR(s.stance_leg_angle_at_start, phi, 1e-12);
+  EXPECT_FALSE(s.previous_step_speed_known);  // no step measured, none told
+}
+
+TEST(StateEstimatorTest, StartsWithTheSpeedItIsToldTheWalkHas) {
+  StateEstimatorConfig config;
+  config.initial_step_speed = 0.3;
+  Harness h(config);
+  const ControlState& s = h.Feed(Message(1, 0.0, 0.1, -0.2, 1.2, 0.3, 1.0, 400, 10));
+  EXPECT_TRUE(s.previous_step_speed_known);
+  EXPECT_EQ(s.previous_step_speed, 0.3);
+  EXPECT_EQ(s.step_index, 0);
 }
 
 TEST(StateEstimatorTest, DetectsTouchdownDebouncedAndMeasuresTheStep) {
@@ -78,6 +89,7 @@ TEST(StateEstimatorTest, DetectsTouchdownDebouncedAndMeasuresTheStep) {
   t += 1e-3;
   const ControlState& s = h.Feed(Message(++seq, t, 0, 0.2, 1.0, -0.2, 1.0, 300, 500));
   EXPECT_EQ(s.step_index, 1);
+  EXPECT_TRUE(s.previous_step_speed_known);
   EXPECT_EQ(s.stance_leg, kLeftLeg);
   EXPECT_NEAR(s.time_in_step, 0.0, 1e-12);
   // The hip went from above a foot 0.2 rad ahead to 0.2 rad behind.

@@ -36,15 +36,42 @@ TEST(GaitPolicyTest, RegulatesSpeedThroughTheCommandedSpeedFeature) {
   ControlState state;
   state.step_index = 3;  // a step has been measured
   state.previous_step_speed = 0.2;
+  state.previous_step_speed_known = true;
   policy.GetInputPort("control_state").FixValue(context.get(), state);
   policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{0.6, false});
   // Feature 0.2 + 0.5 (0.6 - 0.2) = 0.4, interpolated linearly.
   EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.4, 1e-12);
   EXPECT_FALSE(policy.GetOutputPort("policy_status").Eval<PolicyStatus>(*context).clamped);
-  // Before the first touchdown the walk counts as on the commanded gait.
+  // Before the first touchdown, unless the estimator was told the speed it
+  // starts in, the walk counts as on the commanded gait.
   state.step_index = 0;
+  state.previous_step_speed_known = false;
   policy.GetInputPort("control_state").FixValue(context.get(), state);
   EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.6, 1e-12);
+}
+
+TEST(GaitPolicyTest, LimitsTheSpeedChangePerStep) {
+  GaitPolicyConfig config;
+  config.max_speed_change = 0.3;
+  GaitPolicy policy(SpeedPolicy(), config);
+  auto context = policy.CreateDefaultContext();
+  ControlState state;
+  state.step_index = 3;
+  state.previous_step_speed = -0.2;
+  state.previous_step_speed_known = true;
+  policy.GetInputPort("control_state").FixValue(context.get(), state);
+  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{1.0, false});
+  // -0.2 + min(1.0 (1.0 + 0.2), 0.3) = 0.1.
+  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.1, 1e-12);
+  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{-0.9, false});
+  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], -0.5, 1e-12);
+  // Within the limit the command is followed.
+  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{0.0, false});
+  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.0, 1e-12);
+  config.max_speed_change = 0;
+  EXPECT_THAT([&] { GaitPolicy p(SpeedPolicy(), config); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("max_speed_change must be positive (m/s per step)")));
 }
 
 TEST(GaitPolicyTest, ClampsFeaturesOutsideTheTrainedRangeAndSaysSo) {
