@@ -32,7 +32,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   estimator_config.initial_step_speed = config.initial_step_speed;
   estimator_config.upper_segment = geometry.thigh_length;
   estimator_config.lower_segment = geometry.lower_leg_length;
-  auto* estimator = builder.AddSystem<StateEstimator>(estimator_config);
+  auto* estimator = builder.AddSystem<StateEstimator>(estimator_config, "estimator", model);
   TerrainEstimatorConfig terrain_config;
   terrain_config.period = config.period;
   auto* terrain = builder.AddSystem<TerrainEstimator>(terrain_config);

@@ -1,8 +1,11 @@
 #include "systems/estimators/state_estimator.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "plants/rigid/planar_rigid_model.h"
 
 namespace marlo::systems {
 namespace {
@@ -36,8 +39,14 @@ LegCoordinates Leg(const MarloSensorMessage& m, int leg) {
 
 }  // namespace
 
-StateEstimator::StateEstimator(const StateEstimatorConfig& config, std::string name)
-    : LeafSystem(std::move(name)), config_(config) {
+StateEstimator::StateEstimator(const StateEstimatorConfig& config, std::string name,
+                               std::shared_ptr<const plants::PlanarRigidModel> impact_model)
+    : LeafSystem(std::move(name)), config_(config), impact_model_(std::move(impact_model)) {
+  if (config.pre_impact_ticks < 0 || config.pre_impact_ticks > kMaxPreImpactTicks) {
+    throw std::invalid_argument(
+        "StateEstimator '" + get_name() + "': pre_impact_ticks must be in [0, " +
+        std::to_string(kMaxPreImpactTicks) + "], found " + std::to_string(config.pre_impact_ticks));
+  }
   if (!(config.period > 0) || !(config.step_duration > 0) || !(config.touchdown_force > 0) ||
       config.touchdown_samples < 1 || !(config.upper_segment > 0) || !(config.lower_segment > 0)) {
     throw std::invalid_argument("StateEstimator '" + get_name() +
@@ -134,6 +143,13 @@ void StateEstimator::Update(const Context& context, State* next) const {
               " repeated for " + std::to_string(memory.stale_ticks) + " ticks";
   }
 
+  // The recent states, for the pre-impact state at a touchdown.
+  memory.history_head = (memory.history_head + 1) % static_cast<int>(memory.history_q.size());
+  memory.history_q[memory.history_head] = s.q;
+  memory.history_dq[memory.history_head] = s.dq;
+  memory.history_size =
+      std::min(memory.history_size + 1, static_cast<int>(memory.history_q.size()));
+
   // Touchdown of the swing leg, debounced.
   s.time_in_step = m.time - s.step_start_time;
   const int swing = 1 - s.stance_leg;
@@ -157,6 +173,19 @@ void StateEstimator::Update(const Context& context, State* next) const {
     memory.step_start_hip_x = -s.stance_foot.x();
     s.stance_leg_angle_at_start = s.q[0] + s.q[1];
     s.stance_leg_rate_at_start = s.dq[0] + s.dq[1];
+    if (impact_model_ && memory.history_size > config_.pre_impact_ticks) {
+      // The rigid impact of the state before the foot loaded (the history is
+      // labelled with the old stance leg, as the impact map expects).
+      const int size = static_cast<int>(memory.history_q.size());
+      const int k = (memory.history_head - config_.pre_impact_ticks + size) % size;
+      const plants::ImpactResult impact =
+          impact_model_->Impact(memory.history_q[k], memory.history_dq[k]);
+      if (impact.q.allFinite() && impact.dq.allFinite()) {
+        s.stance_leg_angle_at_start = impact.q[0] + impact.q[1];
+        s.stance_leg_rate_at_start = impact.dq[0] + impact.dq[1];
+      }
+    }
+    memory.history_size = 0;  // the next step's states carry the new labels
   }
   next->get_mutable_abstract_state<Memory>(0) = std::move(memory);
 }

@@ -1,3 +1,3 @@
 marlo_add_test(systems_estimators_test
   SOURCES state_estimator_test.cc terrain_estimator_test.cc
-  DEPS marlo_estimators)
+  DEPS marlo_estimators marlo_plants_rigid marlo_plants_model marlo_gait)

@@ -6,6 +6,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "gait/gait_library.h"
+#include "plants/model/urdf_loader.h"
+#include "plants/rigid/planar_rigid_model.h"
 #include "systems/analysis/simulator.h"
 
 namespace marlo::systems {
@@ -30,11 +33,25 @@ MarloSensorMessage Message(std::uint64_t sequence, double t, double theta, doubl
   return m;
 }
 
+// The same with rates: q and dq in the paper's coordinates, right leg in
+// stance (q's stance entries) and the left swinging.
+MarloSensorMessage Message(std::uint64_t sequence, double t, const PlanarCoordinates& q,
+                           const PlanarCoordinates& dq, double force_r, double force_l) {
+  MarloSensorMessage m = Message(sequence, t, q[0], q[1], q[3], q[2], q[4], force_r, force_l);
+  m.motor_velocity[kRightMotorA] = dq[1] - dq[3] / 2;
+  m.motor_velocity[kRightMotorB] = dq[1] + dq[3] / 2;
+  m.motor_velocity[kLeftMotorA] = dq[2] - dq[4] / 2;
+  m.motor_velocity[kLeftMotorB] = dq[2] + dq[4] / 2;
+  m.imu_angular_velocity = {0, dq[0], 0};
+  return m;
+}
+
 struct Harness {
   StateEstimator estimator;
   Simulator simulator;
-  explicit Harness(const StateEstimatorConfig& config = {})
-      : estimator(config), simulator(estimator) {}
+  explicit Harness(const StateEstimatorConfig& config = {},
+                   std::shared_ptr<const plants::PlanarRigidModel> model = nullptr)
+      : estimator(config, "estimator", std::move(model)), simulator(estimator) {}
   // Feeds `m` and runs the update at the next tick.
   const ControlState& Feed(const MarloSensorMessage& m) {
     Context& c = simulator.get_mutable_context();
@@ -62,6 +79,64 @@ TEST(StateEstimatorTest, MapsSensorsToThePapersCoordinates) {
   EXPECT_EQ(s.step_index, 0);
   EXPECT_NEAR(s.stance_leg_angle_at_start, phi, 1e-12);
   EXPECT_FALSE(s.previous_step_speed_known);  // no step measured, none told
+}
+
+// With the rigid model, the step-start features are the rigid impact of the
+// state before the foot loaded: on a library gait's pre-impact state they are
+// the gait's own post-impact features.
+TEST(StateEstimatorTest, StepStartFeaturesComeFromTheRigidImpactMap) {
+  const auto model = std::make_shared<const plants::PlanarRigidModel>(
+      plants::LoadRobotDescription(MARLO_SOURCE_DIR "/models/marlo/marlo.urdf"));
+  const gait::GaitLibrary library =
+      gait::LoadGaitLibrary(MARLO_SOURCE_DIR "/models/gaits/train_periodic.jsonl");
+  const gait::GaitRecord* record = nullptr;
+  for (const auto& r : library.records) {
+    if (r.id == "periodic/v+0.400/h+0.000") record = &r;
+  }
+  ASSERT_NE(record, nullptr);
+  // The Bezier's end: the pre-impact state (theta from its fit).
+  PlanarCoordinates q, dq;
+  for (int j = 0; j < 5; ++j) {
+    const double c4 = record->alpha[gait::AlphaIndex(j, 4)],
+                 c5 = record->alpha[gait::AlphaIndex(j, 5)];
+    q[j] = c5;
+    dq[j] = gait::kBezierDegree * (c5 - c4) / record->step_duration;
+  }
+  StateEstimatorConfig config;
+  Harness with(config, model), without(config);
+  std::uint64_t seq = 0;
+  double t = 0;
+  for (int k = 0; k < 200; ++k, t += 1e-3) {
+    with.Feed(Message(++seq, t, q, dq, 500, 0));
+    without.Feed(Message(seq, t, q, dq, 500, 0));
+  }
+  // The impact as the robot feels it: the joints jerk while the foot loads.
+  PlanarCoordinates jerked = dq;
+  jerked[1] -= 1.5;
+  for (int k = 0; k < config.touchdown_samples; ++k, t += 1e-3) {
+    with.Feed(Message(++seq, t, q, jerked, 300, 500));
+    without.Feed(Message(seq, t, q, jerked, 300, 500));
+  }
+  const ControlState& s = with.Feed(Message(++seq, t, q, jerked, 300, 500));
+  ASSERT_EQ(s.step_index, 1);
+  const plants::ImpactResult impact = model->Impact(q, dq);
+  EXPECT_NEAR(s.stance_leg_angle_at_start, impact.q[0] + impact.q[1], 1e-12);
+  EXPECT_NEAR(s.stance_leg_rate_at_start, impact.dq[0] + impact.dq[1], 1e-12);
+  // ... which are the library gait's own (up to its theta fit).
+  EXPECT_NEAR(s.stance_leg_angle_at_start, record->features.stance_leg_angle, 1e-3);
+  EXPECT_NEAR(s.stance_leg_rate_at_start, record->features.stance_leg_rate, 2e-2);
+  // Without the model: the measured state at detection, jerk included.
+  const ControlState& m = without.Feed(Message(seq, t, q, jerked, 300, 500));
+  ASSERT_EQ(m.step_index, 1);
+  EXPECT_GT(std::abs(m.stance_leg_rate_at_start - s.stance_leg_rate_at_start), 0.5);
+}
+
+TEST(StateEstimatorTest, RefusesAPreImpactLookBackOutOfRange) {
+  StateEstimatorConfig config;
+  config.pre_impact_ticks = kMaxPreImpactTicks + 1;
+  EXPECT_THAT([&] { StateEstimator e(config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("pre_impact_ticks must be in [0, 15], found 16")));
 }
 
 TEST(StateEstimatorTest, StartsWithTheSpeedItIsToldTheWalkHas) {
