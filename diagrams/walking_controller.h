@@ -16,10 +16,15 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "systems/controllers/lateral_foot_placement.h"
 #include "systems/framework/diagram.h"
+
+namespace marlo::learning {
+class Regressor;
+}
 
 namespace marlo::diagrams {
 
@@ -40,7 +45,11 @@ struct WalkingControllerConfig {
   // angle per m/s of last-step speed error (gait_supervisor.h).
   double step_foot_placement_gain = 0.0;
   // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
-  double foot_placement_gain = 0.6;
+  // Unset: 0.6 rad per m/s for a policy of speed (and terrain) alone; 0 for a
+  // policy that sees the step-start state (stance_leg_angle or _rate), which
+  // is the speed feedback itself (transition policies: with both they
+  // over-correct, docs/walking-controller.md).
+  std::optional<double> foot_placement_gain;
   double foot_placement_max_offset = 0.2;  // rad, the correction's bound
   // HzdTracker: the swing knee opens at this rate past T until touchdown (rad/s).
   double swing_extension_rate = 4.0;
@@ -48,6 +57,10 @@ struct WalkingControllerConfig {
   // the planar controller holds the hips at zero instead.
   systems::LateralFootPlacementConfig lateral;
 };
+
+// The in-step foot-placement gain when the config leaves it unset: 0.6 rad
+// per m/s, or 0 for a policy that sees the step-start state.
+double DefaultFootPlacementGain(const learning::Regressor& policy);
 
 // Builds the controller; throws naming the file or field on bad input.
 std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerConfig& config);

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,11 +59,11 @@ struct Scenario {
   std::uint64_t seed = 0;  // for anything random in a run (none yet)
   // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
   double speed_regulation_gain = 1.0;
-  double max_speed_change = 0.4;           // m/s per step
-  double foot_placement_gain = 0.6;        // rad per m/s, within the step
-  double foot_placement_max_offset = 0.2;  // rad
-  double step_foot_placement_gain = 0.0;   // rad per m/s, step to step
-  double swing_extension_rate = 4.0;       // rad/s of swing knee past T
+  double max_speed_change = 0.4;              // m/s per step
+  std::optional<double> foot_placement_gain;  // rad per m/s, within the step; unset: by policy
+  double foot_placement_max_offset = 0.2;     // rad
+  double step_foot_placement_gain = 0.0;      // rad per m/s, step to step
+  double swing_extension_rate = 4.0;          // rad/s of swing knee past T
 };
 
 // Limits the reader enforces (beyond the plant's own, which it mirrors).

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "systems/policy/gait_policy.h"
+
 namespace marlo::diagrams {
 namespace {
 
@@ -44,6 +46,16 @@ TEST(WalkingSimulationTest, StartsOnTheNamedGait) {
   EXPECT_EQ(a.torso_linear_velocity, b.torso_linear_velocity);
   EXPECT_EQ(a.motor_angle, b.motor_angle);
   EXPECT_NE(InitialWalkingPose(Config()).torso_linear_velocity, b.torso_linear_velocity);
+}
+
+// The in-step foot placement is for policies of speed alone; a transition
+// policy closes the speed loop itself through the step-start state.
+TEST(WalkingControllerTest, FootPlacementDefaultFollowsThePolicysFeatures) {
+  const auto speed = systems::LoadGaitPolicy(MARLO_SOURCE_DIR "/models/policies/speed_li.json");
+  const auto transition =
+      systems::LoadGaitPolicy(MARLO_SOURCE_DIR "/models/policies/transition_nn.json");
+  EXPECT_EQ(DefaultFootPlacementGain(*speed), 0.6);
+  EXPECT_EQ(DefaultFootPlacementGain(*transition), 0.0);
 }
 
 }  // namespace
