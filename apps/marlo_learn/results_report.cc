@@ -446,7 +446,9 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   const std::vector<PerturbedStart> starts = fs::exists(test_transitions)
                                                  ? LargestPerturbations(test_transitions, 3)
                                                  : std::vector<PerturbedStart>{};
-  constexpr double kConvergedBand = 0.05;  // m/s
+  // m/s: the acceptance tests' steady-error bound, and twice it (the
+  // steady errors of the policies are up to 0.05 m/s themselves).
+  constexpr double kConvergedBand = 0.05, kWideBand = 0.1;
   const double recovery_run = options.quick ? 3.0 : 8.0;
   md << "\n## 5. Recovery from initial-state perturbations (Fig. 8)\n\n"
      << "The three largest perturbations of the transition testing set (relative to the "
@@ -454,17 +456,19 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "v_from with its initial state perturbed, commanded v_to (scenario keys "
         "`initial_gait_speed`, `initial_perturbation`). Steps to converge: the step after which "
         "every step's average speed is within "
-     << Fixed(kConvergedBand, 2)
-     << " m/s of v_to (-1: not by the end of the run, or it fell). The optimal three-step "
+     << Fixed(kWideBand, 2) << " m/s (or " << Fixed(kConvergedBand, 2)
+     << " m/s) of v_to, the first step being step 1 (-1: not by the end of the run, or it "
+        "fell). The step speeds start with step 1 (begun on v_from's gait). The optimal three-step "
         "transition gait reaches the periodic gait at v_to after 3 steps by construction; the "
         "paper: the transition policy needs at most one step more.\n\n"
-     << "| start | policy | fell | steps to converge | step speeds (m/s) |\n"
-     << "|---|---|---|---|---|\n";
+     << "| start | policy | fell | steps to converge (0.1 m/s) | (0.05 m/s) | step speeds (m/s) "
+        "|\n"
+     << "|---|---|---|---|---|---|\n";
   constexpr double kRad = 180.0 / 3.14159265358979323846;
   for (const PerturbedStart& start : starts) {
     std::string optimal;
     for (double v : start.optimal_steps) optimal += Fixed(v, 2) + " ";
-    md << "| " << start.id << " | optimal (3 steps) | | 3 | " << optimal << "then "
+    md << "| " << start.id << " | optimal (3 steps) | | 3 | 3 | " << optimal << "then "
        << Fixed(start.to, 2) << " |\n";
     for (const auto& name : {std::string("speed_li"), std::string("transition_nn"),
                              std::string("transition_svr"), std::string("unified_nn")}) {
@@ -492,6 +496,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
       const auto& s = run.result.summary;
       md << "| " << start.id << " | " << name << " | "
          << (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") << " | "
+         << StepsToConverge(speeds, start.to, kWideBand, s.fell) << " | "
          << StepsToConverge(speeds, start.to, kConvergedBand, s.fell) << " | " << shown << "|\n";
     }
   }

@@ -1,4 +1,4 @@
-# Transition policy (the paper's Section V): the forward periodic gaits on
+# Transition policy (the paper's Section V): the periodic gaits from -0.4 to 0.6 m/s on
 # flat ground plus the three-step transition gaits between them, from
 # unperturbed and perturbed starts; the features are the reduced-order state
 # at the step's start, the previous step's speed and the commanded speed.
@@ -9,5 +9,5 @@ training:
   libraries: [../gaits/train_periodic.jsonl, ../gaits/train_transition.jsonl]
   kinds: [periodic, transition, perturbed]
   terrain_height: 0.0
-  speed_range: [0.0, 0.6]
+  speed_range: [-0.4, 0.6]
 svr: {c: [10, 100, 1000], gamma: [0.1, 0.3, 1], epsilon: [0.01], folds: 5, seed: 1}
