@@ -46,7 +46,8 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   auto* terrain = builder.AddSystem<TerrainEstimator>(terrain_config);
   GaitPolicyConfig policy_config;
   policy_config.speed_regulation_gain = config.speed_regulation_gain;
-  policy_config.max_speed_change = config.max_speed_change;
+  policy_config.max_speedup = config.max_speedup;
+  policy_config.max_slowdown = config.max_slowdown;
   auto* policy = builder.AddSystem<GaitPolicy>(regressor, policy_config);
   GaitSupervisorConfig supervisor_config;
   supervisor_config.period = config.period;

@@ -39,8 +39,10 @@ struct WalkingControllerConfig {
   // GaitPolicy: the speed feature moves this fraction from the last step's
   // speed towards the command (systems/policy/gait_policy.h).
   double speed_regulation_gain = 1.0;
-  // ... and by at most this much per step (m/s; infinity: no limit).
-  double max_speed_change = 0.4;
+  // ... by at most this much per step (m/s) when that speeds the walk up, and
+  // at most max_slowdown otherwise (docs/walking-controller.md).
+  double max_speedup = 0.25;
+  double max_slowdown = 0.5;
   // GaitSupervisor: step-to-step sagittal foot placement, rad of swing-leg
   // angle per m/s of last-step speed error (gait_supervisor.h).
   double step_foot_placement_gain = 0.0;

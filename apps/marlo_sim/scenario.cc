@@ -295,16 +295,20 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   reader.RequireMap(map, path);
   reader.CheckKeys(
       map, path,
-      {"speed_regulation_gain", "max_speed_change", "foot_placement_gain",
+      {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
        "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate"});
   const auto at = [&](const char* key) { return path + "." + key; };
   if (map["speed_regulation_gain"]) {
     scenario->speed_regulation_gain =
         reader.Range(map["speed_regulation_gain"], at("speed_regulation_gain"), 0, 5, "");
   }
-  if (map["max_speed_change"]) {
-    scenario->max_speed_change =
-        reader.Range(map["max_speed_change"], at("max_speed_change"), 0.01, 5, "m/s per step");
+  if (map["max_speedup"]) {
+    scenario->max_speedup =
+        reader.Range(map["max_speedup"], at("max_speedup"), 0.01, 5, "m/s per step");
+  }
+  if (map["max_slowdown"]) {
+    scenario->max_slowdown =
+        reader.Range(map["max_slowdown"], at("max_slowdown"), 0.01, 5, "m/s per step");
   }
   if (map["foot_placement_gain"]) {
     scenario->foot_placement_gain =
@@ -519,7 +523,8 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.policy = scenario.policy;
   config.controller.planar = scenario.planar;
   config.controller.speed_regulation_gain = scenario.speed_regulation_gain;
-  config.controller.max_speed_change = scenario.max_speed_change;
+  config.controller.max_speedup = scenario.max_speedup;
+  config.controller.max_slowdown = scenario.max_slowdown;
   config.initial_perturbation = scenario.initial_perturbation;
   // A run started on a named gait tells the estimator that speed: the first
   // step's policy features are those of a walk at it, as in the transition

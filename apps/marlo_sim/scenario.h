@@ -59,7 +59,8 @@ struct Scenario {
   std::uint64_t seed = 0;  // for anything random in a run (none yet)
   // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
   double speed_regulation_gain = 1.0;
-  double max_speed_change = 0.4;              // m/s per step
+  double max_speedup = 0.25;                  // m/s per step
+  double max_slowdown = 0.5;                  // m/s per step
   std::optional<double> foot_placement_gain;  // rad per m/s, within the step; unset: by policy
   double foot_placement_max_offset = 0.2;     // rad
   double step_foot_placement_gain = 0.0;      // rad per m/s, step to step

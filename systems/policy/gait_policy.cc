@@ -67,10 +67,11 @@ GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
                        const GaitPolicyConfig& config, std::string name)
     : LeafSystem(std::move(name)), regressor_(std::move(regressor)), config_(config) {
   if (!regressor_) throw std::invalid_argument("GaitPolicy '" + get_name() + "': null regressor");
-  if (!(config_.max_speed_change > 0)) {
-    throw std::invalid_argument("GaitPolicy '" + get_name() +
-                                "': max_speed_change must be positive (m/s per step), found " +
-                                std::to_string(config_.max_speed_change));
+  if (!(config_.max_speedup > 0) || !(config_.max_slowdown > 0)) {
+    throw std::invalid_argument(
+        "GaitPolicy '" + get_name() +
+        "': max_speedup and max_slowdown must be positive (m/s per step), found " +
+        std::to_string(config_.max_speedup) + " and " + std::to_string(config_.max_slowdown));
   }
   if (regressor_->output_names() != AlphaNameList()) {
     throw std::invalid_argument("GaitPolicy '" + get_name() + "': the regressor's " +
@@ -105,6 +106,17 @@ GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
                                           DirectFeedthrough::All());
 }
 
+double GaitPolicy::RegulatedSpeed(double previous_speed, double target_speed) const {
+  const double widest = std::max(config_.max_speedup, config_.max_slowdown);
+  const double change =
+      std::clamp(config_.speed_regulation_gain * (target_speed - previous_speed), -widest, widest);
+  // Speeding up: the gait would be faster than the walk (in either
+  // direction, so a reversal through zero counts once past it).
+  const bool speeding_up = std::abs(previous_speed + change) > std::abs(previous_speed);
+  const double limit = speeding_up ? config_.max_speedup : config_.max_slowdown;
+  return previous_speed + std::clamp(change, -limit, limit);
+}
+
 PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorCommand& command,
                                   const TerrainEstimate* terrain) const {
   PolicyStatus status;
@@ -127,12 +139,8 @@ PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorComma
         value = previous_speed;
         break;
       case Feature::kCommandedSpeed:
-        value =
-            sees_previous_speed_
-                ? command.target_speed
-                : previous_speed + std::clamp(config_.speed_regulation_gain *
-                                                  (command.target_speed - previous_speed),
-                                              -config_.max_speed_change, config_.max_speed_change);
+        value = sees_previous_speed_ ? command.target_speed
+                                     : RegulatedSpeed(previous_speed, command.target_speed);
         break;
       case Feature::kTerrainHeight:
         value = terrain ? terrain->step_height : 0.0;

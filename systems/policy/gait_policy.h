@@ -21,9 +21,11 @@
 // regressor does not see previous_step_speed (the interpolated libraries),
 // speed is regulated through the commanded_speed feature:
 //   commanded_speed = v_prev + clamp(k (v_cmd - v_prev), -dv, dv),
-// k = speed_regulation_gain, dv = max_speed_change, so the policy picks the
-// gait between the present and the target speed, at most dv away from the
-// speed the robot walks at.
+// k = speed_regulation_gain, dv = max_speedup where |commanded_speed| would
+// exceed |v_prev| and max_slowdown otherwise (the change first bounded by
+// the larger of the two), so the policy picks the gait
+// between the present and the target speed, not far from the speed the
+// robot walks at.
 
 #include <filesystem>
 #include <limits>
@@ -46,10 +48,12 @@ struct PolicyStatus {
 
 struct GaitPolicyConfig {
   double speed_regulation_gain = 1.0;
-  // m/s per step. A periodic gait far from the robot's speed does not suit
+  // m/s per step, speeding up and slowing down (or reversing). A periodic
+  // gait far from the robot's speed does not suit
   // its state: from standing, the 1.0 m/s gait puts the swing foot 0.35 m
   // ahead and the robot takes seconds to fall onto it (docs/walking-controller.md).
-  double max_speed_change = std::numeric_limits<double>::infinity();
+  double max_speedup = std::numeric_limits<double>::infinity();
+  double max_slowdown = std::numeric_limits<double>::infinity();
 };
 
 // Loads a policy file (.json) or a gait library; throws naming the file.
@@ -67,6 +71,9 @@ class GaitPolicy final : public LeafSystem {
   // The regressor's input for a control state, command and terrain estimate.
   PolicyStatus Features(const ControlState& state, const OperatorCommand& command,
                         const TerrainEstimate* terrain) const;
+  // The speed feature of a policy that does not see the previous step's
+  // speed (the regulation above).
+  double RegulatedSpeed(double previous_speed, double target_speed) const;
 
  private:
   enum class Feature {

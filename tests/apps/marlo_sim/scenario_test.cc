@@ -162,15 +162,18 @@ TEST(ScenarioTest, ControllerGains) {
   EXPECT_EQ(config.controller.foot_placement_gain, 0.4);
   EXPECT_EQ(config.controller.step_foot_placement_gain, 0.1);
   EXPECT_EQ(config.controller.foot_placement_max_offset, 0.3);
-  EXPECT_EQ(defaults.max_speed_change, 0.4);
+  EXPECT_EQ(defaults.max_speedup, 0.25);
+  EXPECT_EQ(defaults.max_slowdown, 0.5);
   EXPECT_EQ(defaults.swing_extension_rate, 4.0);
   EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {swing_extension_rate: 0}\n"))
                 .controller.swing_extension_rate,
             0.0);
-  EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {max_speed_change: 0.3}\n"))
-                .controller.max_speed_change,
-            0.3);
-  ExpectError("controller: {max_speed_change: 0}\n", "controller.max_speed_change", "");
+  const auto limits =
+      ToWalkingSimulationConfig(Parse("controller: {max_speedup: 0.3, max_slowdown: 0.6}\n"));
+  EXPECT_EQ(limits.controller.max_speedup, 0.3);
+  EXPECT_EQ(limits.controller.max_slowdown, 0.6);
+  ExpectError("controller: {max_speedup: 0}\n", "controller.max_speedup", "");
+  ExpectError("controller: {max_slowdown: 9}\n", "controller.max_slowdown", "");
   ExpectError("controller: {speed_gain: 1}\n", "controller.speed_gain (line 1)", "unknown key");
   ExpectError("controller: {foot_placement_gain: 9}\n", "controller.foot_placement_gain", "");
 }

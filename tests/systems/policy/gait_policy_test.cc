@@ -52,26 +52,28 @@ TEST(GaitPolicyTest, RegulatesSpeedThroughTheCommandedSpeedFeature) {
 
 TEST(GaitPolicyTest, LimitsTheSpeedChangePerStep) {
   GaitPolicyConfig config;
-  config.max_speed_change = 0.3;
+  config.max_speedup = 0.2;
+  config.max_slowdown = 0.5;
   GaitPolicy policy(SpeedPolicy(), config);
   auto context = policy.CreateDefaultContext();
   ControlState state;
   state.step_index = 3;
-  state.previous_step_speed = -0.2;
+  state.previous_step_speed = 0.6;
   state.previous_step_speed_known = true;
   policy.GetInputPort("control_state").FixValue(context.get(), state);
-  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{1.0, false});
-  // -0.2 + min(1.0 (1.0 + 0.2), 0.3) = 0.1.
-  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.1, 1e-12);
-  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{-0.9, false});
-  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], -0.5, 1e-12);
-  // Within the limit the command is followed.
-  policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{0.0, false});
-  EXPECT_NEAR(policy.GetOutputPort("alpha").Eval(*context)[7], 0.0, 1e-12);
-  config.max_speed_change = 0;
+  const auto feature_for = [&](double target) {
+    policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{target, false});
+    return policy.GetOutputPort("alpha").Eval(*context)[7];  // linear in the feature
+  };
+  EXPECT_NEAR(feature_for(1.0), 0.8, 1e-12);                    // speeding up: 0.6 + 0.2
+  EXPECT_NEAR(feature_for(-0.9), 0.1, 1e-12);                   // slowing down: 0.6 - 0.5
+  EXPECT_NEAR(feature_for(0.3), 0.3, 1e-12);                    // within the limit: followed
+  EXPECT_NEAR(policy.RegulatedSpeed(-0.1, -1.0), -0.3, 1e-12);  // speeding up backwards
+  EXPECT_NEAR(policy.RegulatedSpeed(0.1, -1.0), -0.1, 1e-12);   // through zero: faster
+  config.max_speedup = 0;
   EXPECT_THAT([&] { GaitPolicy p(SpeedPolicy(), config); },
               ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("max_speed_change must be positive (m/s per step)")));
+                  HasSubstr("max_speedup and max_slowdown must be positive (m/s per step)")));
 }
 
 TEST(GaitPolicyTest, ClampsFeaturesOutsideTheTrainedRangeAndSaysSo) {
