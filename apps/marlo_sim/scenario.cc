@@ -297,35 +297,17 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
       map, path,
       {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
        "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate"});
-  const auto at = [&](const char* key) { return path + "." + key; };
-  if (map["speed_regulation_gain"]) {
-    scenario->speed_regulation_gain =
-        reader.Range(map["speed_regulation_gain"], at("speed_regulation_gain"), 0, 5, "");
-  }
-  if (map["max_speedup"]) {
-    scenario->max_speedup =
-        reader.Range(map["max_speedup"], at("max_speedup"), 0.01, 5, "m/s per step");
-  }
-  if (map["max_slowdown"]) {
-    scenario->max_slowdown =
-        reader.Range(map["max_slowdown"], at("max_slowdown"), 0.01, 5, "m/s per step");
-  }
-  if (map["foot_placement_gain"]) {
-    scenario->foot_placement_gain =
-        reader.Range(map["foot_placement_gain"], at("foot_placement_gain"), 0, 5, "rad/(m/s)");
-  }
-  if (map["foot_placement_max_offset"]) {
-    scenario->foot_placement_max_offset = reader.Range(
-        map["foot_placement_max_offset"], at("foot_placement_max_offset"), 0, 0.6, "rad");
-  }
-  if (map["swing_extension_rate"]) {
-    scenario->swing_extension_rate =
-        reader.Range(map["swing_extension_rate"], at("swing_extension_rate"), 0, 20, "rad/s");
-  }
-  if (map["step_foot_placement_gain"]) {
-    scenario->step_foot_placement_gain = reader.Range(
-        map["step_foot_placement_gain"], at("step_foot_placement_gain"), 0, 5, "rad/(m/s)");
-  }
+  // Each key optional; the field keeps its default when the key is absent.
+  const auto read = [&](const char* key, double lo, double hi, const char* unit, auto& field) {
+    if (map[key]) field = reader.Range(map[key], path + "." + key, lo, hi, unit);
+  };
+  read("speed_regulation_gain", 0, 5, "", scenario->speed_regulation_gain);
+  read("max_speedup", 0.01, 5, "m/s per step", scenario->max_speedup);
+  read("max_slowdown", 0.01, 5, "m/s per step", scenario->max_slowdown);
+  read("foot_placement_gain", 0, 5, "rad/(m/s)", scenario->foot_placement_gain);
+  read("foot_placement_max_offset", 0, 0.6, "rad", scenario->foot_placement_max_offset);
+  read("swing_extension_rate", 0, 20, "rad/s", scenario->swing_extension_rate);
+  read("step_foot_placement_gain", 0, 5, "rad/(m/s)", scenario->step_foot_placement_gain);
 }
 
 // Degrees and degrees per second, as the gait specs' perturbations.
