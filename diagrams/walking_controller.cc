@@ -60,6 +60,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
       config.foot_placement_gain.value_or(DefaultFootPlacementGain(*regressor));
   tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
   tracker_config.swing_extension_rate = config.swing_extension_rate;
+  tracker_config.swing_retraction_rate = config.swing_retraction_rate;
   if (!config.planar) {
     // The lateral block owns the hips while walking (the tracker still
     // damps them in the safe mode).

@@ -52,9 +52,11 @@ struct WalkingControllerConfig {
   // is the speed feedback itself (transition policies: with both they
   // over-correct, docs/walking-controller.md).
   std::optional<double> foot_placement_gain;
-  double foot_placement_max_offset = 0.2;  // rad, the correction's bound
+  double foot_placement_max_offset = 0.3;  // rad, the correction's bound
   // HzdTracker: the swing knee opens at this rate past T until touchdown (rad/s).
   double swing_extension_rate = 4.0;
+  // ... and the swing leg turns backward at this rate past T (rad/s).
+  double swing_retraction_rate = 2.0;
   // 3D only: the hip abduction control (systems/controllers/lateral_foot_placement.h);
   // the planar controller holds the hips at zero instead.
   systems::LateralFootPlacementConfig lateral;

@@ -293,10 +293,10 @@ plants::IntegratorKind ReadIntegrator(const Reader& reader, const YAML::Node& no
 void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* scenario) {
   const std::string path = "controller";
   reader.RequireMap(map, path);
-  reader.CheckKeys(
-      map, path,
-      {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
-       "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate"});
+  reader.CheckKeys(map, path,
+                   {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
+                    "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate",
+                    "swing_retraction_rate"});
   // Each key optional; the field keeps its default when the key is absent.
   const auto read = [&](const char* key, double lo, double hi, const char* unit, auto& field) {
     if (map[key]) field = reader.Range(map[key], path + "." + key, lo, hi, unit);
@@ -307,6 +307,7 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   read("foot_placement_gain", 0, 5, "rad/(m/s)", scenario->foot_placement_gain);
   read("foot_placement_max_offset", 0, 0.6, "rad", scenario->foot_placement_max_offset);
   read("swing_extension_rate", 0, 20, "rad/s", scenario->swing_extension_rate);
+  read("swing_retraction_rate", 0, 20, "rad/s", scenario->swing_retraction_rate);
   read("step_foot_placement_gain", 0, 5, "rad/(m/s)", scenario->step_foot_placement_gain);
 }
 
@@ -517,6 +518,7 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.foot_placement_max_offset = scenario.foot_placement_max_offset;
   config.controller.step_foot_placement_gain = scenario.step_foot_placement_gain;
   config.controller.swing_extension_rate = scenario.swing_extension_rate;
+  config.controller.swing_retraction_rate = scenario.swing_retraction_rate;
   config.plant = scenario.plant_options;
   config.plant.planar = scenario.planar;
   config.terrain = scenario.terrain;

@@ -62,9 +62,10 @@ struct Scenario {
   double max_speedup = 0.25;                  // m/s per step
   double max_slowdown = 0.5;                  // m/s per step
   std::optional<double> foot_placement_gain;  // rad per m/s, within the step; unset: by policy
-  double foot_placement_max_offset = 0.2;     // rad
+  double foot_placement_max_offset = 0.3;     // rad
   double step_foot_placement_gain = 0.0;      // rad per m/s, step to step
   double swing_extension_rate = 4.0;          // rad/s of swing knee past T
+  double swing_retraction_rate = 2.0;         // rad/s of swing leg past T
 };
 
 // Limits the reader enforces (beyond the plant's own, which it mirrors).

@@ -74,6 +74,13 @@ void HzdTracker::Compute(const ControlState& state, const TrackerCommand& comman
     desired.q[gait::kSwingLegAngle] += offset * (basis[4] + basis[5]);
   }
   const double late = state.time_in_step - config_.step_duration;
+  if (config_.swing_retraction_rate != 0 && late > 0) {
+    // A positive leg angle swings the foot backward (docs/rigid-model.md);
+    // backward is against the hip's motion.
+    const double direction = state.hip_velocity >= 0 ? 1.0 : -1.0;
+    desired.q[gait::kSwingLegAngle] += direction * config_.swing_retraction_rate * late;
+    desired.qdot[gait::kSwingLegAngle] += direction * config_.swing_retraction_rate;
+  }
   if (config_.swing_extension_rate != 0 && late > 0) {
     const double knee = desired.q[gait::kSwingKneeAngle] - config_.swing_extension_rate * late;
     if (knee > config_.knee_min) {

@@ -63,6 +63,11 @@ struct HzdTrackerConfig {
   // non-zero rate the swing knee keeps opening past T at this rate, rad/s
   // (lengthening the leg towards the ground), down to knee_min.
   double swing_extension_rate = 0.0;
+  // Swing-leg retraction past T: the swing leg's desired angle also turns
+  // backward (against the hip's motion) at this rate, rad/s, so that a foot
+  // still in the air over lower ground than the gait's lands sooner instead
+  // of reaching further out while the robot pivots towards it.
+  double swing_retraction_rate = 0.0;
   double knee_min = 0.5236;       // rad, 30 deg: the gaits' lower knee bound
   double damping = 0.5;           // motor-side N m per joint-side rad/s, safe mode
   double leg_torque_limit = 5.0;  // motor side, N m

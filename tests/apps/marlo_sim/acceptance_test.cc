@@ -122,14 +122,7 @@ TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WalkingAtHalfAMetrePerSecond, PushAcceptance,
-                         ::testing::Values("backward"));
-// Waits for a controller that survives the forward push: the robot falls at
-// 9.0 s, 0.65 s after the 200 N forward push (8.0 to 8.35 s) ends, its hips at
-// 2 m/s and the torso pitching forward with the leg motors saturated. With
-// `foot_placement_max_offset: 0.4` (0.2 by default) it survives both pushes,
-// but then falls where the 10 deg downhill begins (docs/walking-controller.md).
-INSTANTIATE_TEST_SUITE_P(DISABLED_WalkingAtHalfAMetrePerSecond, PushAcceptance,
-                         ::testing::Values("forward"));
+                         ::testing::Values("forward", "backward"));
 
 class SlopeAcceptance : public ::testing::TestWithParam<std::string> {};
 

@@ -149,11 +149,11 @@ TEST(ScenarioTest, ControllerGains) {
   EXPECT_EQ(defaults.speed_regulation_gain, 1.0);
   EXPECT_FALSE(defaults.foot_placement_gain.has_value());  // chosen by the policy's features
   EXPECT_EQ(defaults.step_foot_placement_gain, 0.0);
-  EXPECT_EQ(defaults.foot_placement_max_offset, 0.2);
+  EXPECT_EQ(defaults.foot_placement_max_offset, 0.3);
   const Scenario s = Parse(
       "controller: {speed_regulation_gain: 1.5, foot_placement_gain: 0.4, "
-      "foot_placement_max_offset: 0.3, step_foot_placement_gain: 0.1}\n");
-  EXPECT_EQ(s.foot_placement_max_offset, 0.3);
+      "foot_placement_max_offset: 0.25, step_foot_placement_gain: 0.1}\n");
+  EXPECT_EQ(s.foot_placement_max_offset, 0.25);
   EXPECT_EQ(s.speed_regulation_gain, 1.5);
   EXPECT_EQ(s.foot_placement_gain, 0.4);
   EXPECT_EQ(s.step_foot_placement_gain, 0.1);
@@ -161,13 +161,18 @@ TEST(ScenarioTest, ControllerGains) {
   EXPECT_EQ(config.controller.speed_regulation_gain, 1.5);
   EXPECT_EQ(config.controller.foot_placement_gain, 0.4);
   EXPECT_EQ(config.controller.step_foot_placement_gain, 0.1);
-  EXPECT_EQ(config.controller.foot_placement_max_offset, 0.3);
+  EXPECT_EQ(config.controller.foot_placement_max_offset, 0.25);
   EXPECT_EQ(defaults.max_speedup, 0.25);
   EXPECT_EQ(defaults.max_slowdown, 0.5);
   EXPECT_EQ(defaults.swing_extension_rate, 4.0);
   EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {swing_extension_rate: 0}\n"))
                 .controller.swing_extension_rate,
             0.0);
+  EXPECT_EQ(defaults.swing_retraction_rate, 2.0);
+  EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {swing_retraction_rate: 1.5}\n"))
+                .controller.swing_retraction_rate,
+            1.5);
+  ExpectError("controller: {swing_retraction_rate: -1}\n", "controller.swing_retraction_rate", "");
   const auto limits =
       ToWalkingSimulationConfig(Parse("controller: {max_speedup: 0.3, max_slowdown: 0.6}\n"));
   EXPECT_EQ(limits.controller.max_speedup, 0.3);

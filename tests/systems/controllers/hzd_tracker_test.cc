@@ -92,6 +92,34 @@ TEST(HzdTrackerTest, OpensTheSwingKneePastTheStepDuration) {
   EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(HzdTrackerTest, RetractsTheSwingLegPastTheStepDurationAgainstTheHipMotion) {
+  HzdTrackerConfig config;
+  config.foot_placement_gain = 0;
+  config.swing_extension_rate = 0;
+  config.swing_retraction_rate = 2.0;
+  const HzdTracker tracker(Model(), config);
+  const TrackerCommand command = Command();
+  const auto error_at = [&](double t, double hip_velocity) {
+    ControlState state = OnTheGait(command, config.step_duration);
+    state.time_in_step = t;
+    state.hip_velocity = hip_velocity;
+    Eigen::Matrix<double, 6, 1> torque;
+    Eigen::Vector4d error;
+    tracker.Compute(state, command, &torque, &error);
+    return error;
+  };
+  EXPECT_LT(error_at(0.35, 0.5).cwiseAbs().maxCoeff(), 1e-12);
+  // Walking forward the swing leg's target angle grows (the foot moves
+  // backward): q - q^d = -2 rad/s x 0.05 s; walking backward the opposite.
+  const Eigen::Vector4d forward = error_at(0.40, 0.5), backward = error_at(0.40, -0.5);
+  EXPECT_NEAR(forward[1], -2.0 * 0.05, 1e-12);
+  EXPECT_NEAR(backward[1], 2.0 * 0.05, 1e-12);
+  for (int k : {0, 2, 3}) {
+    EXPECT_LT(std::abs(forward[k]), 1e-12) << "output " << k;
+    EXPECT_LT(std::abs(backward[k]), 1e-12) << "output " << k;
+  }
+}
+
 TEST(HzdTrackerTest, SaturatesSwapsLegsAndDamps) {
   HzdTracker tracker(Model());
   TrackerCommand command = Command();
