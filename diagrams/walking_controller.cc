@@ -16,13 +16,6 @@
 
 namespace marlo::diagrams {
 
-double DefaultFootPlacementGain(const learning::Regressor& policy) {
-  for (const std::string& name : policy.feature_names()) {
-    if (name == "stance_leg_angle" || name == "stance_leg_rate") return 0.0;
-  }
-  return 0.6;
-}
-
 std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerConfig& config) {
   using namespace systems;
   if (!(config.period > 0)) {
@@ -56,8 +49,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   HzdTrackerConfig tracker_config;
   tracker_config.leg_gear_ratio = model->gear_ratio();
   tracker_config.leg_torque_limit = model->motor_torque_limit();
-  tracker_config.foot_placement_gain =
-      config.foot_placement_gain.value_or(DefaultFootPlacementGain(*regressor));
+  tracker_config.foot_placement_gain = config.foot_placement_gain;
   tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
   tracker_config.swing_extension_rate = config.swing_extension_rate;
   tracker_config.swing_retraction_rate = config.swing_retraction_rate;

@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "systems/controllers/lateral_foot_placement.h"
@@ -46,12 +45,11 @@ struct WalkingControllerConfig {
   // GaitSupervisor: step-to-step sagittal foot placement, rad of swing-leg
   // angle per m/s of last-step speed error (gait_supervisor.h).
   double step_foot_placement_gain = 0.0;
-  // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h).
-  // Unset: 0.6 rad per m/s for a policy of speed (and terrain) alone; 0 for a
-  // policy that sees the step-start state (stance_leg_angle or _rate), which
-  // is the speed feedback itself (transition policies: with both they
-  // over-correct, docs/walking-controller.md).
-  std::optional<double> foot_placement_gain;
+  // HzdTracker: within-step foot placement on the hip velocity (hzd_tracker.h),
+  // rad per m/s, for every policy: a transition policy that sees the
+  // step-start state also recovers in fewer steps with it
+  // (docs/walking-controller.md).
+  double foot_placement_gain = 0.6;
   double foot_placement_max_offset = 0.3;  // rad, the correction's bound
   // HzdTracker: the swing knee opens at this rate past T until touchdown (rad/s).
   double swing_extension_rate = 4.0;
@@ -61,10 +59,6 @@ struct WalkingControllerConfig {
   // the planar controller holds the hips at zero instead.
   systems::LateralFootPlacementConfig lateral;
 };
-
-// The in-step foot-placement gain when the config leaves it unset: 0.6 rad
-// per m/s, or 0 for a policy that sees the step-start state.
-double DefaultFootPlacementGain(const learning::Regressor& policy);
 
 // Builds the controller; throws naming the file or field on bad input.
 std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerConfig& config);

@@ -23,7 +23,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,7 +60,7 @@ struct Scenario {
   double speed_regulation_gain = 1.0;
   double max_speedup = 0.25;                  // m/s per step
   double max_slowdown = 0.5;                  // m/s per step
-  std::optional<double> foot_placement_gain;  // rad per m/s, within the step; unset: by policy
+  double foot_placement_gain = 0.6;           // rad per m/s, within the step
   double foot_placement_max_offset = 0.3;     // rad
   double step_foot_placement_gain = 0.0;      // rad per m/s, step to step
   double swing_extension_rate = 4.0;          // rad/s of swing knee past T

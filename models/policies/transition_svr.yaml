@@ -10,4 +10,7 @@ training:
   kinds: [periodic, transition, perturbed]
   terrain_height: 0.0
   speed_range: [-0.4, 0.6]
-svr: {c: [10, 100, 1000], gamma: [0.1, 0.3, 1], epsilon: [0.01], folds: 5, seed: 1}
+# C and gamma: the 3 x 3 grid C 10, 100, 1000 x gamma 0.1, 0.3, 1 chose one of
+# these four for 29 of the 30 outputs; the larger training set makes each fit
+# about 2.7 times as long.
+svr: {c: [100, 1000], gamma: [0.1, 0.3], epsilon: [0.01], folds: 5, seed: 1}

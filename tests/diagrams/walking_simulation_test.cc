@@ -48,15 +48,5 @@ TEST(WalkingSimulationTest, StartsOnTheNamedGait) {
   EXPECT_NE(InitialWalkingPose(Config()).torso_linear_velocity, b.torso_linear_velocity);
 }
 
-// The in-step foot placement is for policies of speed alone; a transition
-// policy closes the speed loop itself through the step-start state.
-TEST(WalkingControllerTest, FootPlacementDefaultFollowsThePolicysFeatures) {
-  const auto speed = systems::LoadGaitPolicy(MARLO_SOURCE_DIR "/models/policies/speed_li.json");
-  const auto transition =
-      systems::LoadGaitPolicy(MARLO_SOURCE_DIR "/models/policies/transition_nn.json");
-  EXPECT_EQ(DefaultFootPlacementGain(*speed), 0.6);
-  EXPECT_EQ(DefaultFootPlacementGain(*transition), 0.0);
-}
-
 }  // namespace
 }  // namespace marlo::diagrams

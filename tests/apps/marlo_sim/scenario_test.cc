@@ -147,7 +147,7 @@ void ExpectError(const std::string& text, const std::string& key_and_line,
 TEST(ScenarioTest, ControllerGains) {
   const Scenario defaults = Parse("duration: 5\n");
   EXPECT_EQ(defaults.speed_regulation_gain, 1.0);
-  EXPECT_FALSE(defaults.foot_placement_gain.has_value());  // chosen by the policy's features
+  EXPECT_EQ(defaults.foot_placement_gain, 0.6);
   EXPECT_EQ(defaults.step_foot_placement_gain, 0.0);
   EXPECT_EQ(defaults.foot_placement_max_offset, 0.3);
   const Scenario s = Parse(
