@@ -18,24 +18,42 @@ double Uniform(std::mt19937& rng) {
   return 2.0 * (static_cast<double>(rng()) / 4294967296.0) - 1.0;
 }
 
-// Residuals r = net(x) - y over the training samples, for Eigen's LM.
+// Residuals r = net(x) - y over the training samples, for Eigen's LM, and
+// with weight decay lambda the rows sqrt(lambda) p below them, so LM
+// minimizes |r|^2 + lambda |p|^2.
 struct TrainingProblem : Eigen::DenseFunctor<double> {
   TrainingProblem(const MlpRegressor& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y,
-                  int num_parameters)
-      : DenseFunctor(num_parameters, static_cast<int>(y.size())), net(net), x(x), y(y) {}
+                  int num_parameters, double weight_decay)
+      : DenseFunctor(num_parameters,
+                     static_cast<int>(y.size()) + (weight_decay > 0 ? num_parameters : 0)),
+        net(net),
+        x(x),
+        y(y),
+        decay_root(std::sqrt(weight_decay)) {}
   int operator()(const InputType& p, ValueType& residual) const {
     const Eigen::MatrixXd out = net.Forward(p, x);  // outputs x samples
-    residual = Eigen::Map<const Eigen::VectorXd>(out.data(), out.size()) -
-               Eigen::Map<const Eigen::VectorXd>(y.data(), y.size());
+    residual.resize(values());
+    residual.head(y.size()) = Eigen::Map<const Eigen::VectorXd>(out.data(), out.size()) -
+                              Eigen::Map<const Eigen::VectorXd>(y.data(), y.size());
+    if (decay_root > 0) residual.tail(p.size()) = decay_root * p;
     return 0;
   }
   int df(const InputType& p, JacobianType& jacobian) const {
-    net.Forward(p, x, &jacobian);
+    if (decay_root == 0) {
+      net.Forward(p, x, &jacobian);
+      return 0;
+    }
+    Eigen::MatrixXd data_jacobian;
+    net.Forward(p, x, &data_jacobian);
+    jacobian.setZero(values(), p.size());
+    jacobian.topRows(y.size()) = data_jacobian;
+    jacobian.bottomRows(p.size()).diagonal().setConstant(decay_root);
     return 0;
   }
   const MlpRegressor& net;
   const Eigen::MatrixXd& x;  // inputs x samples
   const Eigen::MatrixXd& y;  // outputs x samples
+  double decay_root;
 };
 
 double MeanSquared(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
@@ -53,10 +71,14 @@ MlpRegressor::MlpRegressor(std::vector<std::string> feature_names,
   }
   if (options_.validation_fraction < 0 || options_.validation_fraction >= 0.5 ||
       options_.restarts < 1 || options_.max_iterations < 1 ||
-      options_.max_validation_failures < 1) {
+      options_.max_validation_failures < 1 || options_.weight_decays.empty() ||
+      options_.folds < 2) {
     throw std::invalid_argument(
         "mlp_tanh: validation_fraction in [0, 0.5), restarts, max_iterations and "
-        "max_validation_failures >= 1");
+        "max_validation_failures >= 1, a non-empty weight_decay grid, folds >= 2");
+  }
+  for (double lambda : options_.weight_decays) {
+    if (!(lambda >= 0)) throw std::invalid_argument("mlp_tanh: weight_decay must be >= 0");
   }
 }
 
@@ -121,6 +143,59 @@ Eigen::MatrixXd MlpRegressor::Forward(const Eigen::VectorXd& p, const Eigen::Mat
 
 void MlpRegressor::Fit(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs) {
   CheckTrainingData(features, outputs);
+  double lambda = options_.weight_decays.front(), cv_mse = 0;
+  if (options_.weight_decays.size() > 1) {
+    if (features.rows() < options_.folds) {
+      throw std::invalid_argument("mlp_tanh: " + std::to_string(features.rows()) +
+                                  " training samples are too few for " +
+                                  std::to_string(options_.folds) + "-fold cross-validation");
+    }
+    cv_mse = std::numeric_limits<double>::infinity();
+    for (double candidate : options_.weight_decays) {
+      const double error = CrossValidationError(features, outputs, candidate);
+      if (error < cv_mse) {
+        cv_mse = error;
+        lambda = candidate;
+      }
+    }
+  }
+  FitWith(features, outputs, lambda);
+  report_.weight_decay = lambda;
+  report_.cv_mse = cv_mse;
+}
+
+// Mean squared error over the held-out folds, in the output scaling of the
+// whole training data (so every output counts alike).
+double MlpRegressor::CrossValidationError(const Eigen::MatrixXd& features,
+                                          const Eigen::MatrixXd& outputs,
+                                          double weight_decay) const {
+  const Eigen::Index n = features.rows();
+  std::mt19937 rng(options_.seed);
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+  const Eigen::VectorXd scale = ColumnScaling::MinMax(outputs).scale;
+  MlpOptions fold_options = options_;
+  fold_options.weight_decays = {weight_decay};
+  double sum = 0;
+  for (int k = 0; k < options_.folds; ++k) {
+    std::vector<Eigen::Index> train, held;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      (static_cast<int>(i) % options_.folds == k ? held : train).push_back(order[i]);
+    }
+    MlpRegressor net(feature_names(), output_names(), fold_options);
+    net.FitWith(features(train, Eigen::all), outputs(train, Eigen::all), weight_decay);
+    Eigen::VectorXd prediction(outputs.cols());
+    for (Eigen::Index r : held) {
+      net.Predict(features.row(r).transpose(), prediction);
+      sum += (prediction - outputs.row(r).transpose()).cwiseProduct(scale).squaredNorm();
+    }
+  }
+  return sum / static_cast<double>(outputs.size());
+}
+
+void MlpRegressor::FitWith(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs,
+                           double weight_decay) {
   const Eigen::Index n = features.rows();
   input_scaling_ = ColumnScaling::MinMax(features);
   output_scaling_ = ColumnScaling::MinMax(outputs);
@@ -150,7 +225,7 @@ void MlpRegressor::Fit(const Eigen::MatrixXd& features, const Eigen::MatrixXd& o
       const double bound = 1.0 / std::sqrt(static_cast<double>(sizes[l - 1]));
       for (int k = 0; k < sizes[l] * (sizes[l - 1] + 1); ++k) p[at++] = bound * Uniform(rng);
     }
-    TrainingProblem problem(*this, x_train, y_train, num_parameters());
+    TrainingProblem problem(*this, x_train, y_train, num_parameters(), weight_decay);
     Eigen::LevenbergMarquardt<TrainingProblem> lm(problem);
     lm.setMaxfev(100 * options_.max_iterations);
     lm.setFtol(1e-14);
@@ -209,7 +284,9 @@ nlohmann::json MlpRegressor::ModelToJson() const {
            {{"training_mse", report_.training_mse},
             {"validation_mse", report_.validation_mse},
             {"iterations", report_.iterations},
-            {"restart", report_.restart}}}};
+            {"restart", report_.restart},
+            {"weight_decay", report_.weight_decay},
+            {"cv_mse", report_.cv_mse}}}};
 }
 
 void MlpRegressor::ModelFromJson(const nlohmann::json& model, const std::string& source) {
@@ -239,6 +316,8 @@ void MlpRegressor::ModelFromJson(const nlohmann::json& model, const std::string&
       report_.validation_mse = t.value("validation_mse", 0.0);
       report_.iterations = t.value("iterations", 0);
       report_.restart = t.value("restart", 0);
+      report_.weight_decay = t.value("weight_decay", 0.0);
+      report_.cv_mse = t.value("cv_mse", 0.0);
     }
   } catch (...) {
     RethrowAsModelError(source);

@@ -7,7 +7,9 @@
 // data is held out for early stopping: training stops after
 // `max_validation_failures` steps without a better validation error and
 // keeps the best weights seen. Several seeded restarts, the best validation
-// error wins. All randomness comes from `seed`: a fit is reproducible.
+// error wins. An optional L2 weight decay, chosen from a grid by k-fold
+// cross-validation on the training data. All randomness comes from `seed`:
+// a fit is reproducible.
 
 #include <cstdint>
 #include <vector>
@@ -24,6 +26,12 @@ struct MlpOptions {
   int max_validation_failures = 6;
   int restarts = 4;
   std::uint32_t seed = 1;
+  // lambda of the L2 penalty lambda |p|^2 added to the sum of squared errors
+  // (normalized units), as MATLAB's regularization; 0: none. With more than
+  // one value, the one with the lowest mean squared error of a seeded
+  // `folds`-fold cross-validation on the training data is used.
+  std::vector<double> weight_decays = {0.0};
+  int folds = 5;
 };
 
 class MlpRegressor final : public Regressor {
@@ -43,6 +51,8 @@ class MlpRegressor final : public Regressor {
   struct TrainingReport {
     double training_mse = 0, validation_mse = 0;
     int iterations = 0, restart = 0;
+    double weight_decay = 0;  // the one used
+    double cv_mse = 0;        // its cross-validation error (0: not cross-validated)
   };
   const TrainingReport& training_report() const { return report_; }
 
@@ -55,6 +65,10 @@ class MlpRegressor final : public Regressor {
   const Eigen::VectorXd& parameters() const { return parameters_; }
 
  private:
+  void FitWith(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs,
+               double weight_decay);
+  double CrossValidationError(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs,
+                              double weight_decay) const;
   nlohmann::json ModelToJson() const override;
   void ModelFromJson(const nlohmann::json& model, const std::string& source) override;
 

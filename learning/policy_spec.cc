@@ -41,7 +41,7 @@ void ReadSvr(const gait::YamlSpecReader& r, const YAML::Node& n, SvrOptions& o) 
 void ReadMlp(const gait::YamlSpecReader& r, const YAML::Node& n, MlpOptions& o) {
   r.OnlyKeys(n, "mlp",
              {"hidden", "max_iterations", "validation_fraction", "max_validation_failures",
-              "restarts", "seed"});
+              "restarts", "seed", "weight_decay", "folds"});
   if (n["hidden"]) {
     o.hidden.clear();
     for (double h : Numbers(r, n["hidden"], "mlp.hidden", 1, 1000)) {
@@ -61,6 +61,13 @@ void ReadMlp(const gait::YamlSpecReader& r, const YAML::Node& n, MlpOptions& o) 
   }
   if (n["restarts"]) o.restarts = r.Integer(n["restarts"], "mlp.restarts", 1, 1000);
   if (n["seed"]) o.seed = static_cast<std::uint32_t>(r.Integer(n["seed"], "mlp.seed", 0, 1 << 30));
+  if (n["weight_decay"]) {
+    o.weight_decays =
+        n["weight_decay"].IsSequence()
+            ? Numbers(r, n["weight_decay"], "mlp.weight_decay", 0, 1000)
+            : std::vector<double>{r.Number(n["weight_decay"], "mlp.weight_decay", 0, 1000)};
+  }
+  if (n["folds"]) o.folds = r.Integer(n["folds"], "mlp.folds", 2, 100);
 }
 
 }  // namespace

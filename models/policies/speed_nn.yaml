@@ -7,5 +7,8 @@ training:
   libraries: [../gaits/train_periodic.jsonl]
   kinds: [periodic]
   terrain_height: 0.0
-mlp: {hidden: [10], max_iterations: 500, validation_fraction: 0.15, max_validation_failures: 6,
-      restarts: 8, seed: 1}
+# With 13 gaits an early-stopping split leaves 11 to fit (R^2 0.63 on the
+# testing set that way); instead all 13 are fitted with a weight decay chosen
+# by 5-fold cross-validation on them.
+mlp: {hidden: [10], max_iterations: 500, validation_fraction: 0, max_validation_failures: 6,
+      restarts: 8, seed: 1, weight_decay: [0.00001, 0.0001, 0.001, 0.01, 0.1], folds: 5}

@@ -87,6 +87,53 @@ TEST(MlpRegressorTest, FitIsReproducibleAndReloadsBitIdentical) {
   EXPECT_EQ(a.Predict(f), reloaded->Predict(f));
 }
 
+// Five neurons, two restarts, every sample fitted (the weight-decay tests).
+MlpOptions SmallNetWithoutEarlyStopping() {
+  MlpOptions o;
+  o.hidden = {5};
+  o.restarts = 2;
+  o.validation_fraction = 0;
+  return o;
+}
+
+TEST(MlpRegressorTest, WeightDecayShrinksTheWeights) {
+  Eigen::MatrixXd x, y;
+  Grid(7, 3, &x, &y);
+  MlpOptions o = SmallNetWithoutEarlyStopping();
+  MlpRegressor free({"v", "h"}, {"a", "b", "c"}, o);
+  o.weight_decays = {1.0};
+  MlpRegressor decayed({"v", "h"}, {"a", "b", "c"}, o);
+  free.Fit(x, y);
+  decayed.Fit(x, y);
+  EXPECT_LT(decayed.parameters().norm(), 0.5 * free.parameters().norm());
+  EXPECT_GT(decayed.training_report().training_mse, free.training_report().training_mse);
+  EXPECT_EQ(decayed.training_report().weight_decay, 1.0);
+  EXPECT_EQ(decayed.training_report().cv_mse, 0.0);  // one value: no cross-validation
+}
+
+TEST(MlpRegressorTest, CrossValidationChoosesTheWeightDecayFromTheTrainingData) {
+  Eigen::MatrixXd x, y;
+  Grid(7, 3, &x, &y);
+  MlpOptions o = SmallNetWithoutEarlyStopping();
+  o.folds = 3;
+  // A decay of 100 flattens the network to its biases; cross-validation
+  // must prefer the small one on this smooth map.
+  o.weight_decays = {100.0, 1e-4};
+  MlpRegressor net({"v", "h"}, {"a", "b", "c"}, o);
+  net.Fit(x, y);
+  EXPECT_EQ(net.training_report().weight_decay, 1e-4);
+  EXPECT_GT(net.training_report().cv_mse, 0.0);
+  const auto reloaded = Regressor::FromJson(nlohmann::json::parse(net.ToJson().dump()), "nn.json");
+  EXPECT_EQ(dynamic_cast<const MlpRegressor&>(*reloaded).training_report().weight_decay, 1e-4);
+  o.folds = 30;  // more folds than samples
+  MlpRegressor too_few({"v", "h"}, {"a", "b", "c"}, o);
+  EXPECT_THAT([&] { too_few.Fit(x, y); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("21 training samples are too few")));
+  o.weight_decays = {-1.0};
+  EXPECT_THAT([&] { MlpRegressor({"v"}, {"a"}, o); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("weight_decay must be >= 0")));
+}
+
 TEST(MlpRegressorTest, RefusesAModelOfTheWrongSize) {
   Eigen::MatrixXd x, y;
   Grid(7, 3, &x, &y);

@@ -127,6 +127,17 @@ TEST_F(PolicyFileTest, SpecErrorsNameTheKey) {
   EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n" + good_training +
                     "mlp: {hidden: [10, 2.5]}\n"),
               HasSubstr("'mlp.hidden': expected whole numbers"));
+  EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n" + good_training +
+                    "mlp: {weight_decay: [0.01, -1]}\n"),
+              HasSubstr("'mlp.weight_decay[1]'"));
+  EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n" + good_training +
+                    "mlp: {folds: 1}\n"),
+              HasSubstr("'mlp.folds'"));
+  const PolicySpec decayed =
+      LoadPolicySpec(Write("w.yaml", "name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n" +
+                                         good_training + "mlp: {weight_decay: 0.001, folds: 4}\n"));
+  EXPECT_EQ(decayed.mlp.weight_decays, std::vector<double>{0.001});
+  EXPECT_EQ(decayed.mlp.folds, 4);
   EXPECT_THAT(error("name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n"
                     "training: {libraries: [x.jsonl], kinds: [periodic, sideways]}\n"),
               HasSubstr("'training.kinds[1]'"));
