@@ -13,10 +13,9 @@
 //     walking at 0.5 m/s (steady error below 0.05 m/s from 3 s to the push);
 //   - slopes: the robot walks at least 2 m onto the slope (it starts at 2 m).
 //
-// Scenarios the walking controller does not pass yet are instantiated with a
-// DISABLED_ prefix (see each one's comment for what it waits for); run them
-// with --gtest_also_run_disabled_tests. Enable them by moving their values
-// to the enabled instantiation as the controller improves.
+// All of them pass. A scenario the walking controller does not pass would be
+// instantiated with a DISABLED_ prefix and a comment saying what it waits
+// for (run such ones with --gtest_also_run_disabled_tests).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
