@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "learning/regressor.h"
 #include "plants/model/marlo_kinematics.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/rigid/planar_rigid_model.h"

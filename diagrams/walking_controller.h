@@ -21,10 +21,6 @@
 #include "systems/controllers/lateral_foot_placement.h"
 #include "systems/framework/diagram.h"
 
-namespace marlo::learning {
-class Regressor;
-}
-
 namespace marlo::diagrams {
 
 struct WalkingControllerConfig {

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/policy/gait_policy.h"
-
 namespace marlo::diagrams {
 namespace {
 
