@@ -10,33 +10,54 @@ namespace {
 
 constexpr std::array<double, kBezierCoefficientCount> kBinomial = {1, 5, 10, 10, 5, 1};
 
+// The weights of the six control points in the value and the first two
+// s-derivatives at s: value = sum_k c_k value[k], and so on. Powers by
+// repeated multiplication: std::pow here was two thirds of a gait
+// optimization's time (it sits inside every zero-dynamics evaluation and
+// every 1 kHz controller tick), and one set of weights serves all five joints.
+struct BasisWeights {
+  std::array<double, kBezierCoefficientCount> value{}, d_ds{}, d2_ds2{};
+};
+
+BasisWeights WeightsAt(double s) {
+  std::array<double, kBezierCoefficientCount> sp, rp;
+  sp[0] = 1.0;
+  rp[0] = 1.0;
+  const double r = 1.0 - s;
+  for (int k = 1; k < kBezierCoefficientCount; ++k) {
+    sp[k] = sp[k - 1] * s;
+    rp[k] = rp[k - 1] * r;
+  }
+  // The derivative curves are Bezier curves of degree 4 and 3 on the control
+  // points' first and second differences; written per control point:
+  //   d/ds: 5 (b4_{k-1} - b4_k),  d2/ds2: 20 (b3_{k-2} - 2 b3_{k-1} + b3_k).
+  constexpr std::array<double, 5> kBinomial4 = {1, 4, 6, 4, 1};
+  constexpr std::array<double, 4> kBinomial3 = {1, 3, 3, 1};
+  auto b4 = [&](int k) { return k < 0 || k > 4 ? 0.0 : kBinomial4[k] * sp[k] * rp[4 - k]; };
+  auto b3 = [&](int k) { return k < 0 || k > 3 ? 0.0 : kBinomial3[k] * sp[k] * rp[3 - k]; };
+  BasisWeights w;
+  for (int k = 0; k < kBezierCoefficientCount; ++k) {
+    w.value[k] = kBinomial[k] * sp[k] * rp[kBezierDegree - k];
+    w.d_ds[k] = 5.0 * (b4(k - 1) - b4(k));
+    w.d2_ds2[k] = 20.0 * (b3(k - 2) - 2.0 * b3(k - 1) + b3(k));
+  }
+  return w;
+}
+
 }  // namespace
 
 BezierCoefficients BernsteinBasis(double s) {
-  BezierCoefficients b;
-  const double r = 1.0 - s;
-  for (int k = 0; k < kBezierCoefficientCount; ++k) {
-    b[k] = kBinomial[k] * std::pow(s, k) * std::pow(r, kBezierDegree - k);
-  }
-  return b;
+  const BasisWeights w = WeightsAt(s);
+  return Eigen::Map<const BezierCoefficients>(w.value.data());
 }
 
 BezierPoint EvaluateBezier(const BezierCoefficients& c, double s) {
-  // Differences of the control points give the derivative curves (degree 4
-  // and 3), which keeps the evaluation exact and cheap.
-  const double r = 1.0 - s;
+  const BasisWeights w = WeightsAt(s);
   BezierPoint p;
-  for (int k = 0; k <= 5; ++k) {
-    p.value += c[k] * kBinomial[k] * std::pow(s, k) * std::pow(r, 5 - k);
-  }
-  constexpr std::array<double, 5> kBinomial4 = {1, 4, 6, 4, 1};
-  for (int k = 0; k <= 4; ++k) {
-    p.d_ds += 5.0 * (c[k + 1] - c[k]) * kBinomial4[k] * std::pow(s, k) * std::pow(r, 4 - k);
-  }
-  constexpr std::array<double, 4> kBinomial3 = {1, 3, 3, 1};
-  for (int k = 0; k <= 3; ++k) {
-    p.d2_ds2 += 20.0 * (c[k + 2] - 2.0 * c[k + 1] + c[k]) * kBinomial3[k] * std::pow(s, k) *
-                std::pow(r, 3 - k);
+  for (int k = 0; k < kBezierCoefficientCount; ++k) {
+    p.value += c[k] * w.value[k];
+    p.d_ds += c[k] * w.d_ds[k];
+    p.d2_ds2 += c[k] * w.d2_ds2[k];
   }
   return p;
 }
@@ -93,15 +114,19 @@ JointSample BezierGait::Evaluate(double t) const {
   // A tolerance, so t = k * (T / N) summed up to T still counts as inside.
   const bool inside = s >= -1e-12 && s <= 1.0 + 1e-12;
   s = std::clamp(s, 0.0, 1.0);
-  const double inv_t = 1.0 / step_duration;
+  const BasisWeights w = WeightsAt(s);
+  // alpha holds each joint's six coefficients contiguously: a 6 x 5 matrix.
+  const Eigen::Map<const Eigen::Matrix<double, kBezierCoefficientCount, kJointCount>> c(
+      alpha.data());
+  using Weights = Eigen::Map<const BezierCoefficients>;
   JointSample out;
-  for (int i = 0; i < kJointCount; ++i) {
-    const BezierPoint p = EvaluateBezier(coefficients(i), s);
-    out.q[i] = p.value;
-    if (inside) {
-      out.qdot[i] = p.d_ds * inv_t;
-      out.qddot[i] = p.d2_ds2 * inv_t * inv_t;
-    }
+  out.q.noalias() = c.transpose() * Weights(w.value.data());
+  if (inside) {
+    const double inv_t = 1.0 / step_duration;
+    out.qdot.noalias() = c.transpose() * Weights(w.d_ds.data());
+    out.qdot *= inv_t;
+    out.qddot.noalias() = c.transpose() * Weights(w.d2_ds2.data());
+    out.qddot *= inv_t * inv_t;
   }
   return out;
 }

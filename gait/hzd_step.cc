@@ -89,11 +89,12 @@ void HzdStepSimulator::Simulate(const Vector5d& q0, const Vector5d& dq0, const B
     return z.theta_ddot;
   };
 
+  // The desired motion at the end of one RK4 step is the next one's start.
+  JointSample d0 = gait.Evaluate(0.0);
   for (int k = 0; k < n; ++k) {
     const double t = k * dt;
-    const JointSample d0 = gait.Evaluate(t);
     const JointSample dh = gait.Evaluate(t + 0.5 * dt);
-    const JointSample d1 = gait.Evaluate(t + dt);
+    const JointSample d1 = gait.Evaluate((k + 1) * dt);
     // The stage at the node doubles as the sample there.
     const double a1 = fill_sample(k, t, d0, theta, theta_dot);
     const double v1 = theta_dot;
@@ -109,6 +110,7 @@ void HzdStepSimulator::Simulate(const Vector5d& q0, const Vector5d& dq0, const B
       result.finite = false;
       return;
     }
+    d0 = d1;
   }
   // The last node is the pre-impact state: evaluate it with the Bezier's
   // final rates (t = T inside the phase), not the held values past T.
