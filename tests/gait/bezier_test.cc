@@ -153,6 +153,28 @@ TEST(BezierGaitTest, TimeDerivativesScaleWithTheStepDuration) {
   EXPECT_EQ(gait.coefficients(2), 3.0 * MonomialCoefficients(2));
 }
 
+TEST(BezierGaitTest, EachJointFollowsItsOwnCoefficients) {
+  // Joint i follows s^(i + 1): a mix-up of joints or of the value and
+  // derivative weights shows at once.
+  BezierGait gait;
+  gait.step_duration = 0.35;
+  for (int i = 0; i < kJointCount; ++i) gait.set_coefficients(i, MonomialCoefficients(i + 1));
+  const double T = gait.step_duration;
+  for (const double t : {0.0, 0.07, 0.2, 0.35}) {
+    const double s = t / T;
+    const JointSample q = gait.Evaluate(t);
+    for (int i = 0; i < kJointCount; ++i) {
+      const int m = i + 1;
+      EXPECT_NEAR(q.q[i], std::pow(s, m), 1e-14) << "joint " << i << " t=" << t;
+      EXPECT_NEAR(q.qdot[i], m * std::pow(s, m - 1) / T, 1e-12) << "joint " << i << " t=" << t;
+      const double d2 = m >= 2 ? m * (m - 1) * std::pow(s, m - 2) / (T * T) : 0.0;
+      EXPECT_NEAR(q.qddot[i], d2, 1e-10) << "joint " << i << " t=" << t;
+      const BezierPoint p = EvaluateBezier(gait.coefficients(i), s);
+      EXPECT_NEAR(q.q[i], p.value, 1e-15);
+    }
+  }
+}
+
 TEST(BezierGaitTest, HoldsTheEndValuesOutsideTheStep) {
   BezierGait gait;
   for (int i = 0; i < kJointCount; ++i) gait.set_coefficients(i, MonomialCoefficients(1));
