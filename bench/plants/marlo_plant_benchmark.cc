@@ -67,7 +67,7 @@ void BM_Plant(benchmark::State& state) {
   const double sim_seconds = scenario == kStand ? 1.0 : 0.5;
   const int ticks = static_cast<int>(std::round(sim_seconds / o.period));
   double cpu = 0, simulated = 0;
-  long steps = 0, realizations = 0;
+  long steps = 0, realizations = 0, projections = 0;
   for (auto _ : state) {
     state.PauseTiming();
     robot.SetPose(pose);
@@ -85,11 +85,13 @@ void BM_Plant(benchmark::State& state) {
     const MarloPlantStatistics after = robot.statistics();
     steps += after.integrator_steps - before.integrator_steps;
     realizations += after.realizations - before.realizations;
+    projections += after.projections - before.projections;
   }
   const double ms = simulated * 1e3;
   state.counters["rtf"] = simulated / cpu;
   state.counters["steps_per_ms"] = steps / ms;
   state.counters["realizations_per_ms"] = realizations / ms;
+  state.counters["projections_per_ms"] = projections / ms;
   state.counters["us_per_realization"] = cpu * 1e6 / std::max(1L, realizations);
   state.SetLabel(std::string(scenario == kStand ? "stand" : "push") +
                  (o.planar ? " planar " : " 3D ") + ToString(o.integrator) + " " +
