@@ -84,7 +84,7 @@ void HzdStepSimulator::Simulate(const Vector5d& q0, const Vector5d& dq0, const B
     s.dq[kTheta] = thd;
     s.ddq[kTheta] = z.theta_ddot;
     s.u = z.u;
-    s.ground_force = model_.SolveSingleSupport(s.q, s.dq, s.u).ground_force;
+    s.ground_force = model_.GroundForce(s.q, s.dq, s.ddq);
     s.swing_foot = model_.SwingFootPosition(s.q);
     return z.theta_ddot;
   };

@@ -794,6 +794,20 @@ PlanarVector PlanarRigidModel::Acceleration(const PlanarVector& q, const PlanarV
   return dyn.mass.llt().solve(input_matrix_ * u - dyn.bias);
 }
 
+namespace {
+
+// Newton for the whole robot: F + m g = m a_com, with m a_com from the lever
+// form of the centre of mass (mass_lever, relative to the stance foot).
+template <typename Levers>
+Eigen::Vector2d StanceGroundForce(const AngleTrig& trig, const Levers& mass_lever,
+                                  const PlanarVector& dphi, const PlanarVector& ddphi,
+                                  double weight) {
+  return LeverJacobian(trig, mass_lever) * ddphi + LeverJdotV(trig, mass_lever, dphi) +
+         Eigen::Vector2d(0, weight);
+}
+
+}  // namespace
+
 SingleSupportSolution PlanarRigidModel::SolveSingleSupport(const PlanarVector& q,
                                                            const PlanarVector& dq,
                                                            const MotorVector& u) const {
@@ -806,12 +820,16 @@ SingleSupportSolution PlanarRigidModel::SolveSingleSupport(const PlanarVector& q
   const PlanarVector bias = t.transpose() * (phi.velocity_product + phi.gravity);
   SingleSupportSolution out;
   out.ddq = mass.llt().solve(input_matrix_ * u - bias);
-  // Newton for the whole robot: F + m g = m a_com, a_com from the lever form.
-  const PlanarVector ddphi = t * out.ddq;
-  const Eigen::Vector2d mass_times_acceleration =
-      LeverJacobian(trig, pinned_.mass_lever) * ddphi + LeverJdotV(trig, pinned_.mass_lever, dphi);
-  out.ground_force = mass_times_acceleration + Eigen::Vector2d(0, total_mass_ * options_.gravity);
+  out.ground_force = StanceGroundForce(trig, pinned_.mass_lever, dphi, t * out.ddq,
+                                       total_mass_ * options_.gravity);
   return out;
+}
+
+Eigen::Vector2d PlanarRigidModel::GroundForce(const PlanarVector& q, const PlanarVector& dq,
+                                              const PlanarVector& ddq) const {
+  const PlanarMatrix& t = AngleMap();
+  return StanceGroundForce(AngleTrig(t * q), pinned_.mass_lever, t * dq, t * ddq,
+                           total_mass_ * options_.gravity);
 }
 
 Eigen::Vector2d PlanarRigidModel::GroundForceFromExtendedModel(const PlanarVector& q,

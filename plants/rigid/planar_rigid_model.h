@@ -217,6 +217,11 @@ class PlanarRigidModel {
   // acceleration: F = m (a_com - g)); exact, and cheaper than the extended form.
   SingleSupportSolution SolveSingleSupport(const PlanarVector& q, const PlanarVector& dq,
                                            const MotorVector& u) const;
+  // The stance foot's ground reaction force for a known acceleration ddq,
+  // F = m (a_com - g): what SolveSingleSupport returns for the ddq it solves,
+  // without the mass matrix (the HZD knows ddq already).
+  Eigen::Vector2d GroundForce(const PlanarVector& q, const PlanarVector& dq,
+                              const PlanarVector& ddq) const;
   // The same force from the extended model with the foot constraint,
   // F = -(J M_e^-1 J^T)^-1 (J M_e^-1 (B_e u - bias_e) + Jdot dq_e): a cross-check.
   Eigen::Vector2d GroundForceFromExtendedModel(const PlanarVector& q, const PlanarVector& dq,

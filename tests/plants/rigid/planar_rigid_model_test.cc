@@ -473,6 +473,8 @@ TEST(PlanarRigidModelTest, SingleSupportAgreesWithTheConstrainedFloatingModel) {
     EXPECT_LT((sol.ddq - model.Acceleration(q, dq, u)).norm(), 1e-12 * sol.ddq.norm());
     const Eigen::Vector2d f_ext = model.GroundForceFromExtendedModel(q, dq, u);
     EXPECT_LT((sol.ground_force - f_ext).norm(), 1e-9 * f_ext.norm());
+    // The force for a given acceleration is the same one.
+    EXPECT_LT((model.GroundForce(q, dq, sol.ddq) - f_ext).norm(), 1e-9 * f_ext.norm());
     // The floating model with that force on the stance foot moves the same way
     // and keeps the foot still.
     ExtendedVector qe, dqe;
