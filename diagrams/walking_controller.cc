@@ -52,6 +52,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
   tracker_config.swing_extension_rate = config.swing_extension_rate;
   tracker_config.swing_retraction_rate = config.swing_retraction_rate;
+  tracker_config.swing_retraction_max = config.swing_retraction_max;
   if (!config.planar) {
     // The lateral block owns the hips while walking (the tracker still
     // damps them in the safe mode).

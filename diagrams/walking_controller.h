@@ -49,8 +49,10 @@ struct WalkingControllerConfig {
   double foot_placement_max_offset = 0.3;  // rad, the correction's bound
   // HzdTracker: the swing knee opens at this rate past T until touchdown (rad/s).
   double swing_extension_rate = 4.0;
-  // ... and the swing leg turns backward at this rate past T (rad/s).
+  // ... and the swing leg turns backward at this rate past T (rad/s), by at
+  // most swing_retraction_max (rad).
   double swing_retraction_rate = 2.0;
+  double swing_retraction_max = 0.2;
   // 3D only: the hip abduction control (systems/controllers/lateral_foot_placement.h);
   // the planar controller holds the hips at zero instead.
   systems::LateralFootPlacementConfig lateral;

@@ -295,7 +295,7 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   reader.CheckKeys(map, path,
                    {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
                     "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate",
-                    "swing_retraction_rate"});
+                    "swing_retraction_rate", "swing_retraction_max"});
   // Each key optional; the field keeps its default when the key is absent.
   const auto read = [&](const char* key, double lo, double hi, const char* unit, auto& field) {
     if (map[key]) field = reader.Range(map[key], path + "." + key, lo, hi, unit);
@@ -307,6 +307,7 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   read("foot_placement_max_offset", 0, 0.6, "rad", scenario->foot_placement_max_offset);
   read("swing_extension_rate", 0, 20, "rad/s", scenario->swing_extension_rate);
   read("swing_retraction_rate", 0, 20, "rad/s", scenario->swing_retraction_rate);
+  read("swing_retraction_max", 0, 1, "rad", scenario->swing_retraction_max);
   read("step_foot_placement_gain", 0, 5, "rad/(m/s)", scenario->step_foot_placement_gain);
 }
 
@@ -518,6 +519,7 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.step_foot_placement_gain = scenario.step_foot_placement_gain;
   config.controller.swing_extension_rate = scenario.swing_extension_rate;
   config.controller.swing_retraction_rate = scenario.swing_retraction_rate;
+  config.controller.swing_retraction_max = scenario.swing_retraction_max;
   config.plant = scenario.plant_options;
   config.plant.planar = scenario.planar;
   config.terrain = scenario.terrain;

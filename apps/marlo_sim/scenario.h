@@ -58,13 +58,14 @@ struct Scenario {
   std::uint64_t seed = 0;  // for anything random in a run (none yet)
   // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
   double speed_regulation_gain = 1.0;
-  double max_speedup = 0.25;                  // m/s per step
-  double max_slowdown = 0.5;                  // m/s per step
-  double foot_placement_gain = 0.6;           // rad per m/s, within the step
-  double foot_placement_max_offset = 0.3;     // rad
-  double step_foot_placement_gain = 0.0;      // rad per m/s, step to step
-  double swing_extension_rate = 4.0;          // rad/s of swing knee past T
-  double swing_retraction_rate = 2.0;         // rad/s of swing leg past T
+  double max_speedup = 0.25;               // m/s per step
+  double max_slowdown = 0.5;               // m/s per step
+  double foot_placement_gain = 0.6;        // rad per m/s, within the step
+  double foot_placement_max_offset = 0.3;  // rad
+  double step_foot_placement_gain = 0.0;   // rad per m/s, step to step
+  double swing_extension_rate = 4.0;       // rad/s of swing knee past T
+  double swing_retraction_rate = 2.0;      // rad/s of swing leg past T
+  double swing_retraction_max = 0.2;       // rad, the retraction's bound
 };
 
 // Limits the reader enforces (beyond the plant's own, which it mirrors).

@@ -78,8 +78,13 @@ void HzdTracker::Compute(const ControlState& state, const TrackerCommand& comman
     // A positive leg angle swings the foot backward (docs/rigid-model.md);
     // backward is against the hip's motion.
     const double direction = state.hip_velocity >= 0 ? 1.0 : -1.0;
-    desired.q[gait::kSwingLegAngle] += direction * config_.swing_retraction_rate * late;
-    desired.qdot[gait::kSwingLegAngle] += direction * config_.swing_retraction_rate;
+    const double retraction = config_.swing_retraction_rate * late;
+    if (retraction < config_.swing_retraction_max) {
+      desired.q[gait::kSwingLegAngle] += direction * retraction;
+      desired.qdot[gait::kSwingLegAngle] += direction * config_.swing_retraction_rate;
+    } else {
+      desired.q[gait::kSwingLegAngle] += direction * config_.swing_retraction_max;
+    }
   }
   if (config_.swing_extension_rate != 0 && late > 0) {
     const double knee = desired.q[gait::kSwingKneeAngle] - config_.swing_extension_rate * late;

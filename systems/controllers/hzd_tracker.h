@@ -29,6 +29,7 @@
 // -damping x motor rate only.
 
 #include <array>
+#include <limits>
 #include <memory>
 
 #include "plants/rigid/planar_rigid_model.h"
@@ -68,6 +69,10 @@ struct HzdTrackerConfig {
   // still in the air over lower ground than the gait's lands sooner instead
   // of reaching further out while the robot pivots towards it.
   double swing_retraction_rate = 0.0;
+  // ... up to this angle (rad), then held: unbounded, a foot still in the air
+  // after a long fall (a trough of the Wave Field) swept back behind the hip
+  // and the robot fell over it (docs/walking-controller.md).
+  double swing_retraction_max = std::numeric_limits<double>::infinity();
   double knee_min = 0.5236;       // rad, 30 deg: the gaits' lower knee bound
   double damping = 0.5;           // motor-side N m per joint-side rad/s, safe mode
   double leg_torque_limit = 5.0;  // motor side, N m

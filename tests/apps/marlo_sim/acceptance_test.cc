@@ -132,6 +132,12 @@ TEST_P(SlopeAcceptance, WalksOntoTheSlope) {
 
 INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10", "up10"));
 
+// Several wavelengths of the Wave Field: crests and troughs a metre apart.
+TEST(WaveFieldAcceptance, WalksTwentySecondsOverTheWaves) {
+  const RunSummary s = RunAcceptance("planar_wave_field").summary;
+  EXPECT_GT(s.distance_m, 8.0);
+}
+
 // The 3D plant: the planar gaits with the lateral foot-placement controller.
 // Heading is free (no yaw control), so only forward progress is asked of it.
 TEST(Walk3DAcceptance, WalksTwentySecondsOnFlatGround) {

@@ -173,6 +173,11 @@ TEST(ScenarioTest, ControllerGains) {
                 .controller.swing_retraction_rate,
             1.5);
   ExpectError("controller: {swing_retraction_rate: -1}\n", "controller.swing_retraction_rate", "");
+  EXPECT_EQ(defaults.swing_retraction_max, 0.2);
+  EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {swing_retraction_max: 0.35}\n"))
+                .controller.swing_retraction_max,
+            0.35);
+  ExpectError("controller: {swing_retraction_max: 1.5}\n", "controller.swing_retraction_max", "");
   const auto limits =
       ToWalkingSimulationConfig(Parse("controller: {max_speedup: 0.3, max_slowdown: 0.6}\n"));
   EXPECT_EQ(limits.controller.max_speedup, 0.3);

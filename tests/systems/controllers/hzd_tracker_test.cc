@@ -120,6 +120,34 @@ TEST(HzdTrackerTest, RetractsTheSwingLegPastTheStepDurationAgainstTheHipMotion) 
   }
 }
 
+TEST(HzdTrackerTest, HoldsTheSwingLegRetractionAtItsBound) {
+  HzdTrackerConfig config;
+  config.foot_placement_gain = 0;
+  config.swing_extension_rate = 0;
+  config.swing_retraction_rate = 2.0;
+  config.swing_retraction_max = 0.2;
+  const HzdTracker tracker(Model(), config);
+  const TrackerCommand command = Command();
+  const auto law_at = [&](double t, double hip_velocity, Eigen::Vector4d* error) {
+    ControlState state = OnTheGait(command, config.step_duration);
+    state.time_in_step = t;
+    state.hip_velocity = hip_velocity;
+    Eigen::Matrix<double, 6, 1> torque;
+    tracker.Compute(state, command, &torque, error);
+  };
+  Eigen::Vector4d error;
+  // Below the bound the retraction grows at the rate ...
+  law_at(0.40, 0.5, &error);
+  EXPECT_NEAR(error[1], -2.0 * 0.05, 1e-12);
+  // ... and from 0.1 s past T on it stays at 0.2 rad, either way of walking.
+  for (const double t : {0.45, 0.6, 1.5}) {
+    law_at(t, 0.5, &error);
+    EXPECT_NEAR(error[1], -0.2, 1e-12) << "t = " << t;
+    law_at(t, -0.5, &error);
+    EXPECT_NEAR(error[1], 0.2, 1e-12) << "t = " << t;
+  }
+}
+
 TEST(HzdTrackerTest, SaturatesSwapsLegsAndDamps) {
   HzdTracker tracker(Model());
   TrackerCommand command = Command();
