@@ -132,6 +132,12 @@ TEST_P(SlopeAcceptance, WalksOntoTheSlope) {
 
 INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10", "up10"));
 
+// Seeded random blocks, steps of up to 3 cm, a new block every 0.5 m.
+TEST(RandomTerrainAcceptance, WalksTwentySecondsOverRandomBlocks) {
+  const RunSummary s = RunAcceptance("planar_random_terrain").summary;
+  EXPECT_GT(s.distance_m, 8.0);
+}
+
 // Several wavelengths of the Wave Field: crests and troughs a metre apart.
 TEST(WaveFieldAcceptance, WalksTwentySecondsOverTheWaves) {
   const RunSummary s = RunAcceptance("planar_wave_field").summary;
