@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "gait/bezier.h"
@@ -23,6 +24,19 @@ HzdTracker::HzdTracker(std::shared_ptr<const plants::PlanarRigidModel> model,
       !(config.hip_gear_ratio > 0)) {
     throw std::invalid_argument("HzdTracker '" + get_name() +
                                 "': step duration, torque limits and gear ratios must be positive");
+  }
+  // Past T these move the targets; a NaN or a negative value would turn the
+  // swing leg the wrong way or make every torque NaN.
+  if (!(config.swing_extension_rate >= 0) || !std::isfinite(config.swing_extension_rate) ||
+      !(config.swing_retraction_rate >= 0) || !std::isfinite(config.swing_retraction_rate) ||
+      !(config.swing_retraction_max >= 0)) {
+    throw std::invalid_argument(
+        "HzdTracker '" + get_name() +
+        "': swing_extension_rate and swing_retraction_rate must be finite and >= 0 and "
+        "swing_retraction_max >= 0, got " +
+        std::to_string(config.swing_extension_rate) + ", " +
+        std::to_string(config.swing_retraction_rate) + ", " +
+        std::to_string(config.swing_retraction_max));
   }
   if (config.free_joint < 0 || config.free_joint > 4) {
     throw std::invalid_argument("HzdTracker '" + get_name() +

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gait/bezier.h"
 #include "plants/model/urdf_loader.h"
 
@@ -40,6 +42,29 @@ ControlState OnTheGait(const TrackerCommand& command, double t) {
   return state;
 }
 
+// The output error q - q^d with the robot held at the gait's final pose at
+// time t into the step (past T only the targets move) and the hip moving at
+// hip_velocity.
+Eigen::Vector4d ErrorAtTheFinalPose(const HzdTracker& tracker, const TrackerCommand& command,
+                                    double step_duration, double t, double hip_velocity = 0) {
+  ControlState state = OnTheGait(command, step_duration);
+  state.time_in_step = t;
+  state.hip_velocity = hip_velocity;
+  Eigen::Matrix<double, 6, 1> torque;
+  Eigen::Vector4d error;
+  tracker.Compute(state, command, &torque, &error);
+  return error;
+}
+
+// Retraction at 2 rad/s past T, nothing else that moves the targets.
+HzdTrackerConfig RetractionOnly() {
+  HzdTrackerConfig config;
+  config.foot_placement_gain = 0;
+  config.swing_extension_rate = 0;
+  config.swing_retraction_rate = 2.0;
+  return config;
+}
+
 TEST(HzdTrackerTest, InputOutputLinearizationRealizesTheDesiredAccelerations) {
   HzdTrackerConfig config;
   config.foot_placement_gain = 0;
@@ -70,12 +95,7 @@ TEST(HzdTrackerTest, OpensTheSwingKneePastTheStepDuration) {
   // The robot still at the gait's final pose after T: only the swing knee's
   // target moves, opening at 4 rad/s from 1.2 rad, down to knee_min.
   const auto error_at = [&](double t) {
-    ControlState state = OnTheGait(command, config.step_duration);
-    state.time_in_step = t;
-    Eigen::Matrix<double, 6, 1> torque;
-    Eigen::Vector4d error;
-    tracker.Compute(state, command, &torque, &error);
-    return error;
+    return ErrorAtTheFinalPose(tracker, command, config.step_duration, t);
   };
   EXPECT_LT(error_at(0.35).cwiseAbs().maxCoeff(), 1e-12);
   const Eigen::Vector4d late = error_at(0.40);
@@ -84,29 +104,16 @@ TEST(HzdTrackerTest, OpensTheSwingKneePastTheStepDuration) {
   EXPECT_NEAR(error_at(2.0)[3], 1.2 - config.knee_min, 1e-12);
   config.swing_extension_rate = 0;  // held, as the Bezier is
   const HzdTracker holding(Model(), config);
-  ControlState state = OnTheGait(command, config.step_duration);
-  state.time_in_step = 0.40;
-  Eigen::Matrix<double, 6, 1> torque;
-  Eigen::Vector4d error;
-  holding.Compute(state, command, &torque, &error);
-  EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(ErrorAtTheFinalPose(holding, command, config.step_duration, 0.40).cwiseAbs().maxCoeff(),
+            1e-12);
 }
 
 TEST(HzdTrackerTest, RetractsTheSwingLegPastTheStepDurationAgainstTheHipMotion) {
-  HzdTrackerConfig config;
-  config.foot_placement_gain = 0;
-  config.swing_extension_rate = 0;
-  config.swing_retraction_rate = 2.0;
+  const HzdTrackerConfig config = RetractionOnly();
   const HzdTracker tracker(Model(), config);
   const TrackerCommand command = Command();
   const auto error_at = [&](double t, double hip_velocity) {
-    ControlState state = OnTheGait(command, config.step_duration);
-    state.time_in_step = t;
-    state.hip_velocity = hip_velocity;
-    Eigen::Matrix<double, 6, 1> torque;
-    Eigen::Vector4d error;
-    tracker.Compute(state, command, &torque, &error);
-    return error;
+    return ErrorAtTheFinalPose(tracker, command, config.step_duration, t, hip_velocity);
   };
   EXPECT_LT(error_at(0.35, 0.5).cwiseAbs().maxCoeff(), 1e-12);
   // Walking forward the swing leg's target angle grows (the foot moves
@@ -121,30 +128,19 @@ TEST(HzdTrackerTest, RetractsTheSwingLegPastTheStepDurationAgainstTheHipMotion) 
 }
 
 TEST(HzdTrackerTest, HoldsTheSwingLegRetractionAtItsBound) {
-  HzdTrackerConfig config;
-  config.foot_placement_gain = 0;
-  config.swing_extension_rate = 0;
-  config.swing_retraction_rate = 2.0;
+  HzdTrackerConfig config = RetractionOnly();
   config.swing_retraction_max = 0.2;
   const HzdTracker tracker(Model(), config);
   const TrackerCommand command = Command();
-  const auto law_at = [&](double t, double hip_velocity, Eigen::Vector4d* error) {
-    ControlState state = OnTheGait(command, config.step_duration);
-    state.time_in_step = t;
-    state.hip_velocity = hip_velocity;
-    Eigen::Matrix<double, 6, 1> torque;
-    tracker.Compute(state, command, &torque, error);
+  const auto error_at = [&](double t, double hip_velocity) {
+    return ErrorAtTheFinalPose(tracker, command, config.step_duration, t, hip_velocity);
   };
-  Eigen::Vector4d error;
   // Below the bound the retraction grows at the rate ...
-  law_at(0.40, 0.5, &error);
-  EXPECT_NEAR(error[1], -2.0 * 0.05, 1e-12);
+  EXPECT_NEAR(error_at(0.40, 0.5)[1], -2.0 * 0.05, 1e-12);
   // ... and from 0.1 s past T on it stays at 0.2 rad, either way of walking.
   for (const double t : {0.45, 0.6, 1.5}) {
-    law_at(t, 0.5, &error);
-    EXPECT_NEAR(error[1], -0.2, 1e-12) << "t = " << t;
-    law_at(t, -0.5, &error);
-    EXPECT_NEAR(error[1], 0.2, 1e-12) << "t = " << t;
+    EXPECT_NEAR(error_at(t, 0.5)[1], -0.2, 1e-12) << "t = " << t;
+    EXPECT_NEAR(error_at(t, -0.5)[1], 0.2, 1e-12) << "t = " << t;
   }
 }
 
@@ -177,6 +173,16 @@ TEST(HzdTrackerTest, RejectsBadConfiguration) {
   EXPECT_THAT([&] { HzdTracker t(Model(), config); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::HasSubstr("free_joint must be in 0..4, got 7")));
+  config.free_joint = 0;
+  config.swing_retraction_max = std::nan("");
+  EXPECT_THAT([&] { HzdTracker t(Model(), config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("swing_retraction_max >= 0, got 0.000000, 0.000000, nan")));
+  config.swing_retraction_max = 0.2;
+  config.swing_retraction_rate = -1;
+  EXPECT_THAT([&] { HzdTracker t(Model(), config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("swing_retraction_rate must be finite and >= 0")));
   EXPECT_THAT([] { HzdTracker t(nullptr); }, ::testing::ThrowsMessage<std::invalid_argument>(
                                                  ::testing::HasSubstr("null rigid model")));
 }
