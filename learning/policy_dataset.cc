@@ -24,6 +24,7 @@ PolicyData SelectPolicyData(const std::vector<std::filesystem::path>& libraries,
   if (feature_names.empty()) throw std::invalid_argument("a policy needs at least one feature");
   for (const auto& name : feature_names) FeatureValue({}, name);  // validates the names
   std::vector<const gait::GaitRecord*> chosen;
+  std::vector<std::size_t> chosen_library;
   std::vector<gait::GaitLibrary> loaded;
   loaded.reserve(libraries.size());
   std::string names;
@@ -31,8 +32,8 @@ PolicyData SelectPolicyData(const std::vector<std::filesystem::path>& libraries,
     loaded.push_back(gait::LoadGaitLibrary(path));
     names += (names.empty() ? "" : ", ") + path.string();
   }
-  for (const auto& library : loaded) {
-    for (const auto& r : library.records) {
+  for (std::size_t l = 0; l < loaded.size(); ++l) {
+    for (const auto& r : loaded[l].records) {
       if (r.status != gait::kStatusSolved) continue;
       bool kind_ok = false;
       for (auto k : filter.kinds) kind_ok = kind_ok || k == r.kind;
@@ -46,6 +47,7 @@ PolicyData SelectPolicyData(const std::vector<std::filesystem::path>& libraries,
         continue;
       }
       chosen.push_back(&r);
+      chosen_library.push_back(l);
     }
   }
   if (chosen.empty()) {
@@ -65,6 +67,7 @@ PolicyData SelectPolicyData(const std::vector<std::filesystem::path>& libraries,
     data.alpha.row(i) = r.alpha.transpose();
     data.ids.push_back(r.id);
   }
+  data.library = std::move(chosen_library);
   return data;
 }
 

@@ -28,6 +28,7 @@ struct PolicyData {
   Eigen::MatrixXd features;  // one record per row
   Eigen::MatrixXd alpha;     // one record per row, 30 columns
   std::vector<std::string> ids;
+  std::vector<std::size_t> library;  // per row: the index of its library in `libraries`
 };
 
 // Throws std::invalid_argument naming an unknown feature.

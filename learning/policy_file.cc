@@ -40,6 +40,14 @@ PolicyFile TrainPolicy(const PolicySpec& spec) {
   policy.spec = spec.source;
   for (const auto& l : spec.libraries) policy.libraries.push_back(l.string());
   policy.filter = spec.filter;
+  for (std::size_t i = 0; i < spec.testing_libraries.size(); ++i) {
+    const std::filesystem::path& l = spec.testing_libraries[i];
+    if (!std::filesystem::is_regular_file(l)) {
+      throw std::invalid_argument(spec.source.string() + ": testing.libraries[" +
+                                  std::to_string(i) + "]: no such file '" + l.string() + "'");
+    }
+    policy.testing_libraries.push_back(std::filesystem::absolute(l).lexically_normal());
+  }
   policy.training_features = data.features;
   auto regressor = MakeRegressor(spec);
   const auto start = std::chrono::steady_clock::now();
@@ -66,7 +74,7 @@ void WritePolicyFile(const std::filesystem::path& path, const PolicyFile& p) {
       features.back()[j] = p.training_features(i, j);
     }
   }
-  const nlohmann::json json = {
+  nlohmann::json json = {
       {"format", "marlo-gait-policy"},
       {"version", kPolicyFileVersion},
       {"name", p.name},
@@ -84,6 +92,14 @@ void WritePolicyFile(const std::filesystem::path& path, const PolicyFile& p) {
         {"features", features},
         {"fit_seconds", p.fit_seconds}}},
       {"regressor", p.regressor->ToJson()}};
+  if (!p.testing_libraries.empty()) {
+    const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+    std::vector<std::string> testing;
+    for (const auto& l : p.testing_libraries) {
+      testing.push_back(std::filesystem::absolute(l).lexically_relative(folder).string());
+    }
+    json["testing"] = {{"libraries", testing}};
+  }
   systems::WriteFileAtomically(path, json.dump(1) + "\n");
 }
 
@@ -142,6 +158,18 @@ PolicyFile ReadPolicyFile(const std::filesystem::path& path) {
       p.fit_seconds = t.value("fit_seconds", 0.0);
     } catch (const std::exception& e) {
       throw std::invalid_argument(where + ": field 'training': " + e.what());
+    }
+  }
+  if (json.contains("testing")) {
+    try {
+      const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+      for (const auto& l : json.at("testing").at("libraries").get<std::vector<std::string>>()) {
+        const std::filesystem::path file(l);
+        p.testing_libraries.push_back(
+            (file.is_absolute() ? file : folder / file).lexically_normal());
+      }
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(where + ": field 'testing': " + e.what());
     }
   }
   return p;

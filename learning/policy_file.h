@@ -4,6 +4,7 @@
 //   {"format": "marlo-gait-policy", "version": 1, "name", "method",
 //    "training": {"spec", "libraries", "kinds", "terrain_height", "speed_range", "samples",
 //                 "features": [[...], ...], "fit_seconds"},
+//    "testing": {"libraries"},   (optional; paths relative to the policy file's folder)
 //    "regressor": {...}}  (learning/regressor.h)
 // "training.features" keeps the training inputs so that an evaluation can
 // tell held-out testing records from those that coincide with training ones.
@@ -27,6 +28,9 @@ struct PolicyFile {
   std::filesystem::path spec;
   std::vector<std::string> libraries;
   RecordFilter filter;
+  // The spec's own testing set (`testing.libraries`), absolute paths: files
+  // store them relative to their folder, so a policy folder can move.
+  std::vector<std::filesystem::path> testing_libraries;
   Eigen::MatrixXd training_features;
   double fit_seconds = 0;
   std::shared_ptr<Regressor> regressor;

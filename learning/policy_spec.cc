@@ -82,7 +82,7 @@ PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
   } catch (const YAML::Exception& e) {
     throw gait::SpecError(file.string() + ": not valid YAML: " + e.what());
   }
-  r.OnlyKeys(root, "", {"name", "method", "features", "training", "svr", "mlp"});
+  r.OnlyKeys(root, "", {"name", "method", "features", "training", "testing", "svr", "mlp"});
   PolicySpec spec;
   spec.source = file;
   spec.name = r.Text(r.Required(root, "name", "name"), "name");
@@ -137,6 +137,15 @@ PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
       r.Fail("training.speed_range", "expected [min, max] with min <= max");
     }
     spec.filter.speed_range = std::make_pair(range[0], range[1]);
+  }
+  if (root["testing"]) {
+    const YAML::Node testing = root["testing"];
+    r.OnlyKeys(testing, "testing", {"libraries"});
+    for (const std::string& library :
+         Texts(r, r.Required(testing, "libraries", "testing.libraries"), "testing.libraries")) {
+      std::filesystem::path p(library);
+      spec.testing_libraries.push_back(p.is_absolute() ? p : file.parent_path() / p);
+    }
   }
   if (root["svr"]) ReadSvr(r, root["svr"], spec.svr);
   if (root["mlp"]) ReadMlp(r, root["mlp"], spec.mlp);

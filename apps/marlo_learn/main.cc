@@ -2,7 +2,8 @@
 // testing library, and run the paper's evaluation (docs/results.md).
 //
 //   marlo-learn train SPEC.yaml --out POLICY.json
-//   marlo-learn test POLICY.json --data TEST.jsonl [--data TEST2.jsonl] [--out PREFIX]
+//   marlo-learn test POLICY.json [--data TEST.jsonl [--data TEST2.jsonl]] [--out PREFIX]
+//     (without --data: the testing libraries the policy's spec names)
 //   marlo-learn report [--policies DIR] [--out docs/results.md]
 
 #include <CLI/CLI.hpp>
@@ -40,8 +41,8 @@ int Test(const fs::path& policy, const std::vector<fs::path>& data, const fs::pa
   const apps::PolicyTestResult r = apps::TestPolicy(options);
   const auto& m = r.evaluation.metrics;
   std::printf("%s on %zu testing libraries: %ld records, %d held out\n", policy.c_str(),
-              data.size(), static_cast<long>(r.evaluation.data.features.rows()),
-              r.evaluation.held_out_count);
+              data.empty() ? r.policy.testing_libraries.size() : data.size(),
+              static_cast<long>(r.evaluation.data.features.rows()), r.evaluation.held_out_count);
   std::printf("  lowest R^2 %.5f, largest alpha RMSE %.4f deg, largest q^d RMSE %.4f deg\n",
               m.min_r2, m.max_rmse, r.evaluation.max_qd_rmse_deg);
   if (!out_prefix.empty()) {
@@ -65,8 +66,8 @@ int main(int argc, char** argv) {
   train->add_option("--out", out, "policy file to write (.json)")->required();
   CLI::App* test = app.add_subcommand("test", "R^2 and RMSE of a policy on a testing library");
   test->add_option("policy", policy, "policy file")->required()->check(CLI::ExistingFile);
-  test->add_option("--data", data, "testing gait library (.jsonl)")
-      ->required()
+  test->add_option("--data", data,
+                   "testing gait library (.jsonl); default: the policy's testing.libraries")
       ->check(CLI::ExistingFile);
   test->add_option("--out", test_out, "prefix of the CSV files and the figure");
   CLI::App* report = app.add_subcommand("report", "run the evaluation and write the results page");

@@ -1,5 +1,6 @@
 #include "apps/marlo_learn/policy_test_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -88,10 +89,24 @@ PolicyTestResult TestPolicy(const PolicyTestOptions& options) {
   PolicyTestResult result;
   result.policy = learning::ReadPolicyFile(options.policy);
   const learning::RecordFilter filter = options.filter.value_or(result.policy.filter);
+  const std::vector<std::filesystem::path>& libraries = !options.data.empty() ? options.data
+                                                        : !result.policy.testing_libraries.empty()
+                                                            ? result.policy.testing_libraries
+                                                            : options.default_data;
+  if (libraries.empty()) {
+    throw std::invalid_argument(options.policy.string() +
+                                ": no testing library given and the policy names none (its "
+                                "spec's testing.libraries)");
+  }
   learning::PolicyData data =
-      learning::SelectPolicyData(options.data, result.policy.regressor->feature_names(), filter);
+      learning::SelectPolicyData(libraries, result.policy.regressor->feature_names(), filter);
+  for (std::size_t l = 0; l < libraries.size(); ++l) {
+    if (std::find(data.library.begin(), data.library.end(), l) != data.library.end()) {
+      result.data.push_back(libraries[l]);
+    }
+  }
   std::string data_names;
-  for (const auto& d : options.data) data_names += (data_names.empty() ? "" : ", ") + d.string();
+  for (const auto& d : libraries) data_names += (data_names.empty() ? "" : ", ") + d.string();
   try {
     result.evaluation = learning::EvaluatePolicy(*result.policy.regressor,
                                                  result.policy.training_features, std::move(data));

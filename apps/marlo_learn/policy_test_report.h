@@ -18,8 +18,11 @@ namespace marlo::apps {
 
 struct PolicyTestOptions {
   std::filesystem::path policy;
-  std::vector<std::filesystem::path> data;  // testing libraries (records pooled)
-  std::filesystem::path out_prefix;         // empty: no files
+  // Testing libraries (records pooled); empty: the policy's own testing set
+  // (its spec's testing.libraries), or default_data if it names none.
+  std::vector<std::filesystem::path> data;
+  std::vector<std::filesystem::path> default_data;
+  std::filesystem::path out_prefix;  // empty: no files
   // Override the policy's own training filter for the testing records.
   std::optional<learning::RecordFilter> filter;
 };
@@ -27,7 +30,8 @@ struct PolicyTestOptions {
 struct PolicyTestResult {
   learning::PolicyFile policy;
   learning::PolicyEvaluation evaluation;
-  std::string summary_json;  // one line
+  std::vector<std::filesystem::path> data;  // the testing libraries with a selected record
+  std::string summary_json;                 // one line
 };
 
 PolicyTestResult TestPolicy(const PolicyTestOptions& options);

@@ -249,9 +249,9 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   md << "# Results: learned gait policies against the paper\n\n"
      << "Written by `marlo-learn report" << (options.quick ? " --quick" : "")
      << "` (apps/marlo_learn/results_report.cc) from the policies in `"
-     << options.policies_dir.string() << "` and the testing library `"
-     << test_library.filename().string()
-     << "`; the planar Simbody plant runs every simulation. How the policies are built: "
+     << options.policies_dir.string() << "` and the testing libraries section 1 names (`"
+     << test_library.parent_path().filename().string()
+     << "/`); the planar Simbody plant runs every simulation. How the policies are built: "
         "docs/learning.md.\n\n";
   if (options.quick) md << "**Quick run: shortened simulations, not the reported figures.**\n\n";
 
@@ -262,19 +262,28 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "is a subset of the testing grid). R^2 and RMSE per alpha element over those, in "
         "degrees; q^d RMSE over a step (101 phase samples) per joint, largest over the held-out "
         "gaits. The paper's speed policy: lowest R^2 0.9, largest RMSE 0.5 deg, largest q^d "
-        "RMSE 0.4 deg; the goal here: R^2 >= 0.99 and RMSE <= 0.2 deg.\n\n"
-     << "| policy | method | features | training gaits | testing gaits (held out) | lowest R^2 "
-        "| largest RMSE (deg) | largest q^d RMSE (deg) | evaluation (us) | fit (s) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "RMSE 0.4 deg; the goal here: R^2 >= 0.99 and RMSE <= 0.2 deg. Every policy is tested "
+        "on the paper's testing sets (test_periodic, with test_transition for those trained on "
+        "transitions) except the *_dense ones, trained on a grid four times as dense and tested "
+        "on one twice as dense again (their specs' testing.libraries; docs/learning.md).\n\n"
+     << "| policy | method | features | training gaits | testing libraries | testing gaits (held "
+        "out) | lowest R^2 | largest RMSE (deg) | largest q^d RMSE (deg) | evaluation (us) | fit "
+        "(s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, fs::path> policy_by_name;
   std::ostringstream worst;  // where each policy's error is
   for (const fs::path& file : policy_files) {
     PolicyTestOptions t;
     t.policy = file;
-    t.data = {test_library};
-    // The transition testing set joins for policies trained on transitions.
-    const fs::path transitions = models / "gaits/test_transition.jsonl";
-    if (options.test_library.empty() && fs::exists(transitions)) t.data.push_back(transitions);
+    if (options.test_library.empty()) {
+      // A policy's own testing set first (its spec's testing.libraries), else the paper's:
+      // the transition testing set joins for policies trained on transitions.
+      t.default_data = {test_library};
+      const fs::path transitions = models / "gaits/test_transition.jsonl";
+      if (fs::exists(transitions)) t.default_data.push_back(transitions);
+    } else {
+      t.data = {test_library};
+    }
     t.out_prefix = images / (file.stem().string() + "_test");
     const PolicyTestResult r = TestPolicy(t);
     const auto& e = r.evaluation;
@@ -283,11 +292,15 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     for (const auto& f : r.policy.regressor->feature_names()) {
       features += (features.empty() ? "" : ", ") + f;
     }
+    std::string libraries;
+    for (const auto& l : r.data) {
+      libraries += (libraries.empty() ? "" : ", ") + l.stem().string();
+    }
     const double us = PredictMicroseconds(*r.policy.regressor, e.data.features);
     md << "| " << file.stem().string() << " | " << r.policy.regressor->kind() << " | " << features
-       << " | " << r.policy.training_features.rows() << " | " << e.data.features.rows() << " ("
-       << e.held_out_count << ") | " << Fixed(e.metrics.min_r2, 4) << " | "
-       << Fixed(e.metrics.max_rmse, 3) << " | " << Fixed(e.max_qd_rmse_deg, 3) << " | "
+       << " | " << r.policy.training_features.rows() << " | " << libraries << " | "
+       << e.data.features.rows() << " (" << e.held_out_count << ") | " << Fixed(e.metrics.min_r2, 4)
+       << " | " << Fixed(e.metrics.max_rmse, 3) << " | " << Fixed(e.max_qd_rmse_deg, 3) << " | "
        << Fixed(us, 2) << " | " << Fixed(r.policy.fit_seconds, 2) << " |\n";
     std::printf("  %s\n", r.summary_json.c_str());
     std::vector<std::pair<double, std::string>> gaits;
@@ -319,7 +332,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     const auto it = policy_by_name.find(name);
     return it == policy_by_name.end() ? fs::path() : fs::absolute(it->second);
   };
-  const std::vector<std::string> speed_policies = {"speed_li", "speed_svr", "speed_nn"};
+  const std::vector<std::string> speed_policies = {"speed_li", "speed_svr", "speed_nn",
+                                                   "speed_li_dense"};
 
   // 2. Speed tracking.
   const double segment = options.quick ? 3.0 : 6.0;
@@ -408,7 +422,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   std::vector<Run> slopes;
   std::vector<std::pair<double, double>> slope_speed;
   const double slope_run = options.quick ? 8.0 : 20.0;
-  for (const auto& name : {std::string("speed_li"), std::string("terrain_bili")}) {
+  for (const auto& name :
+       {std::string("speed_li"), std::string("terrain_bili"), std::string("terrain_bili_dense")}) {
     if (policy(name).empty()) continue;
     for (const std::string terrain : {"slope_up10", "slope_down10"}) {
       std::ostringstream yaml;

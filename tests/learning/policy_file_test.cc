@@ -87,6 +87,60 @@ TEST_F(PolicyFileTest, SpeedRangeSelectsAndRoundTrips) {
       ThrowsMessage<gait::SpecError>(HasSubstr("'training.speed_range': expected [min, max]")));
 }
 
+// A spec's testing set travels with the policy: stored relative to the policy
+// file's folder, so a folder of policies and gait libraries can move.
+TEST_F(PolicyFileTest, TestingLibrariesMoveWithThePolicyFolder) {
+  fs::create_directories(dir_ / "tree/gaits");
+  fs::create_directories(dir_ / "tree/policies");
+  fs::copy_file(library(), dir_ / "tree/gaits/train.jsonl");
+  fs::copy_file(fs::path(library()).replace_extension(".meta.json"),
+                dir_ / "tree/gaits/train.meta.json");
+  fs::copy_file(library(), dir_ / "tree/gaits/test.jsonl");  // only named, not read here
+  std::ofstream(dir_ / "tree/policies/s.yaml")
+      << "name: s\nmethod: linear_interpolation\nfeatures: [commanded_speed]\n"
+         "training: {libraries: [../gaits/train.jsonl], terrain_height: 0.0}\n"
+         "testing: {libraries: [../gaits/test.jsonl]}\n";
+  const PolicyFile policy = TrainPolicy(LoadPolicySpec(dir_ / "tree/policies/s.yaml"));
+  WritePolicyFile(dir_ / "tree/policies/s.json", policy);
+  const auto json = nlohmann::json::parse(std::ifstream(dir_ / "tree/policies/s.json"));
+  EXPECT_EQ(json["testing"]["libraries"], nlohmann::json({"../gaits/test.jsonl"}));
+  fs::rename(dir_ / "tree", dir_ / "moved");
+  const PolicyFile moved = ReadPolicyFile(dir_ / "moved/policies/s.json");
+  ASSERT_EQ(moved.testing_libraries.size(), 1u);
+  EXPECT_EQ(moved.testing_libraries[0], fs::absolute(dir_ / "moved/gaits/test.jsonl"));
+  EXPECT_TRUE(fs::exists(moved.testing_libraries[0]));
+  // Without a testing set the field is absent, as in files written before it.
+  std::ofstream(dir_ / "moved/policies/n.yaml")
+      << "name: n\nmethod: linear_interpolation\nfeatures: [commanded_speed]\n"
+         "training: {libraries: [../gaits/train.jsonl], terrain_height: 0.0}\n";
+  WritePolicyFile(dir_ / "n.json", TrainPolicy(LoadPolicySpec(dir_ / "moved/policies/n.yaml")));
+  EXPECT_FALSE(nlohmann::json::parse(std::ifstream(dir_ / "n.json")).contains("testing"));
+  EXPECT_TRUE(ReadPolicyFile(dir_ / "n.json").testing_libraries.empty());
+}
+
+TEST_F(PolicyFileTest, TestingLibraryErrorsNameTheKey) {
+  const std::string head =
+      "name: a\nmethod: linear_interpolation\nfeatures: [commanded_speed]\n"
+      "training: {libraries: [" +
+      library().string() + "], terrain_height: 0.0}\n";
+  EXPECT_THAT([&] { LoadPolicySpec(Write("e.yaml", head + "testing: {libraries: []}\n")); },
+              ThrowsMessage<gait::SpecError>(
+                  HasSubstr("e.yaml: 'testing.libraries': expected a non-empty list")));
+  EXPECT_THAT([&] { LoadPolicySpec(Write("k.yaml", head + "testing: {data: [x.jsonl]}\n")); },
+              ThrowsMessage<gait::SpecError>(HasSubstr("k.yaml: 'testing.data': unknown key")));
+  const PolicySpec missing =
+      LoadPolicySpec(Write("m.yaml", head + "testing: {libraries: [nowhere.jsonl]}\n"));
+  EXPECT_THAT([&] { TrainPolicy(missing); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
+                                                 "m.yaml: testing.libraries[0]: no such file")));
+  // A policy file whose testing field is malformed names the field.
+  WritePolicyFile(dir_ / "p.json", TrainPolicy(LoadPolicySpec(Write("p.yaml", head))));
+  auto json = nlohmann::json::parse(std::ifstream(dir_ / "p.json"));
+  json["testing"] = {{"libraries", 3}};
+  std::ofstream(dir_ / "p.json") << json.dump();
+  EXPECT_THAT([&] { ReadPolicyFile(dir_ / "p.json"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("p.json: field 'testing'")));
+}
+
 TEST_F(PolicyFileTest, RefusesAnotherFormatOrVersion) {
   EXPECT_THAT([&] { ReadPolicyFile(Write("a.json", R"({"format": "x"})")); },
               ThrowsMessage<std::invalid_argument>(
