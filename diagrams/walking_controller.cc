@@ -25,6 +25,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   const plants::MarloLegGeometry geometry = plants::MarloLegGeometryFrom(robot);
   auto model = std::make_shared<const plants::PlanarRigidModel>(robot);
   auto regressor = LoadGaitPolicy(config.policy);
+  auto fallback = config.fallback_policy.empty() ? nullptr : LoadGaitPolicy(config.fallback_policy);
 
   DiagramBuilder builder("walking_controller");
   StateEstimatorConfig estimator_config;
@@ -40,7 +41,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   policy_config.speed_regulation_gain = config.speed_regulation_gain;
   policy_config.max_speedup = config.max_speedup;
   policy_config.max_slowdown = config.max_slowdown;
-  auto* policy = builder.AddSystem<GaitPolicy>(regressor, policy_config);
+  auto* policy = builder.AddSystem<GaitPolicy>(regressor, policy_config, "policy", fallback);
   GaitSupervisorConfig supervisor_config;
   supervisor_config.period = config.period;
   supervisor_config.foot_placement_gain = config.step_foot_placement_gain;

@@ -26,7 +26,10 @@ namespace marlo::diagrams {
 struct WalkingControllerConfig {
   std::filesystem::path urdf;    // the robot model (the tracker's rigid model)
   std::filesystem::path policy;  // a gait library or a learned policy file
-  double period = 1e-3;          // s, the control rate
+  // Optional (empty: none): chooses the step's alpha where `policy`'s features
+  // are outside its trained range (systems/policy/gait_policy.h).
+  std::filesystem::path fallback_policy;
+  double period = 1e-3;  // s, the control rate
   // The speed of the walk the controller starts in, if known (StateEstimator):
   // a simulation starts on a periodic gait. NaN: unknown (the robot).
   double initial_step_speed = std::numeric_limits<double>::quiet_NaN();

@@ -5,6 +5,7 @@
 #include "diagrams/walking_simulation.h"
 #include "plants/simbody/marlo_multibody.h"
 #include "systems/estimators/control_state.h"
+#include "systems/policy/gait_policy.h"
 
 namespace marlo::diagrams {
 
@@ -15,7 +16,8 @@ std::vector<std::string> WalkingLogColumns() {
     for (auto name : systems::kMotorNames) columns.push_back(prefix + std::string(name));
   }
   for (const char* name : {"theta", "dtheta", "phase", "stance", "step", "v_cmd", "v_measured",
-                           "v_hip", "push_x", "push_y", "push_z", "terrain_under_torso"}) {
+                           "v_hip", "push_x", "push_y", "push_z", "terrain_under_torso",
+                           "policy_clamped", "policy_fallback"}) {
     columns.push_back(name);
   }
   return columns;
@@ -29,6 +31,7 @@ WalkingLogVector::WalkingLogVector(std::shared_ptr<const plants::Terrain> terrai
   DeclareVectorInputPort("motor_torque", systems::kNumMotors);
   DeclareAbstractInputPort<systems::OperatorCommand>("command");
   DeclareVectorInputPort("push", 3, {{}, /*optional=*/true});
+  DeclareAbstractInputPort<systems::PolicyStatus>("policy_status", /*optional=*/true);
   DeclareVectorOutputPort("row", static_cast<int>(WalkingLogColumns().size()),
                           &WalkingLogVector::CalcRow, systems::DirectFeedthrough::All(),
                           WalkingLogColumns());
@@ -70,6 +73,11 @@ void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd*
   (*row)[i++] = pose ? pose->torso_linear_velocity.x() : nan;
   for (int k = 0; k < 3; ++k) (*row)[i++] = push[k];
   (*row)[i++] = pose ? terrain_->Height(pose->torso_position.x(), pose->torso_position.y()) : nan;
+  const systems::InputPort& policy_port = GetInputPort("policy_status");
+  const systems::PolicyStatus* policy =
+      policy_port.HasValue(context) ? &policy_port.Eval<systems::PolicyStatus>(context) : nullptr;
+  (*row)[i++] = policy ? static_cast<double>(policy->clamped) : nan;
+  (*row)[i++] = policy ? static_cast<double>(policy->fallback) : nan;
 }
 
 }  // namespace marlo::diagrams

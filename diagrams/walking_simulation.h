@@ -64,7 +64,8 @@ struct WalkingSimulationConfig {
 // (the renderer reads the first ones by name): base_x, base_y, base_z, base_qw, base_qx, base_qy,
 // base_qz, q_<motor> (6), dq_<motor> (6), tau_<motor> (6, motor side), theta, dtheta, phase, stance
 // (0 right, 1 left), step, v_cmd, v_measured (average speed of the last step), v_hip (forward
-// velocity of the torso), push_x, push_y, push_z, terrain_under_torso.
+// velocity of the torso), push_x, push_y, push_z, terrain_under_torso, policy_clamped,
+// policy_fallback (diagrams/walking_log_vector.h).
 std::vector<std::string> WalkingLogColumns();
 
 struct WalkingSimulation {

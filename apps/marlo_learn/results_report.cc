@@ -96,8 +96,9 @@ std::string SpeedFigure(const fs::path& png, const fs::path& csv, const std::vec
      << "set title '" << title << "'\nset xlabel 't (s)'\nset ylabel 'speed (m/s)'\nplot";
   for (std::size_t r = 0; r < runs.size(); ++r) {
     gp << (r ? "," : "") << " '" << csv.string() << "' every ::1 using ($1==" << r
-       << "?$2:1/0):" << (hip_velocity ? 5 : 4) << " with lines lw 2 title '" << runs[r].label
-       << "'";
+       << "?$2:1/0):" << (hip_velocity ? 5 : 4) << " with lines lw 2"
+       << (r >= 8 ? " dt 4" : "")  // gnuplot repeats its eight colours: dashed the second time
+       << " title '" << runs[r].label << "'";
   }
   gp << ", '" << csv.string() << "' every ::1 using ($1==0?$2:1/0):3 with lines dt 2 lc 'black' "
      << "title 'commanded'\n";
@@ -375,20 +376,26 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   std::printf("pushes\n");
   std::vector<Run> pushes;
   std::vector<Recovery> recoveries;
-  for (const auto& name :
-       {std::string("speed_li"), std::string("speed_nn"), std::string("terrain_bili"),
-        std::string("transition_nn"), std::string("unified_nn")}) {
-    if (policy(name).empty()) continue;
+  // (policy, fallback policy or "")
+  const std::vector<std::pair<std::string, std::string>> push_policies = {
+      {"speed_li", ""},      {"speed_nn", ""},   {"terrain_bili", ""},
+      {"transition_nn", ""}, {"unified_nn", ""}, {"transition_nn", "speed_li"}};
+  for (const auto& [name, fallback] : push_policies) {
+    if (policy(name).empty() || (!fallback.empty() && policy(fallback).empty())) continue;
+    const std::string run = name + (fallback.empty() ? "" : "+" + fallback);
     for (double force : {200.0, -200.0}) {
       std::ostringstream yaml;
-      yaml << "description: push " << force << " N with " << name
+      yaml << "description: push " << force << " N with " << run
            << "\nplant: planar\nduration: " << push_run
            << "\nterrain_file: terrains/flat.yaml\nspeed: 0.5\npushes:\n  - {start: " << push_start
            << ", duration: " << push_duration << ", force: [" << force
            << ", 0, 0]}\npolicy: " << policy(name).string() << "\n";
-      const std::string label = name + (force > 0 ? " forward" : " backward");
-      pushes.push_back(Simulate(label, yaml.str(), models,
-                                work / ("push_" + name + (force > 0 ? "_forward" : "_backward"))));
+      if (!fallback.empty()) yaml << "fallback_policy: " << policy(fallback).string() << "\n";
+      const std::string label = run + (force > 0 ? " forward" : " backward");
+      const std::string folder = name + (fallback.empty() ? "" : "_fallback_" + fallback);
+      pushes.push_back(
+          Simulate(label, yaml.str(), models,
+                   work / ("push_" + folder + (force > 0 ? "_forward" : "_backward"))));
       recoveries.push_back(PushRecovery(pushes.back(), push_start + push_duration, 0.1));
     }
   }
@@ -397,7 +404,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "the command (n/a: it fell, or was still outside at the end of the run); overshoot: its "
         "largest error after the push. The paper compares the "
         "transition policy with the speed policy (the transition policy settles faster and "
-        "overshoots less there).\n\n"
+        "overshoots less there). `a+b`: policy a with policy b as its fallback for steps whose "
+        "features are outside a's trained range (scenario key `fallback_policy`).\n\n"
      << "| run | fell | settling (s) | overshoot (m/s) | max torque (N m) |\n"
      << "|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < pushes.size(); ++i) {

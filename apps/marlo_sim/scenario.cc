@@ -400,8 +400,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
   reader.CheckKeys(
       root, "",
       {"description", "plant", "duration", "terrain", "terrain_file", "speed_profile", "speed",
-       "pushes", "policy", "urdf", "plant_options", "log_period", "initial_speed",
-       "initial_perturbation", "initial_gait_speed", "seed", "controller"});
+       "pushes", "policy", "fallback_policy", "urdf", "plant_options", "log_period",
+       "initial_speed", "initial_perturbation", "initial_gait_speed", "seed", "controller"});
 
   Scenario scenario;
   if (root["description"]) scenario.description = reader.String(root["description"], "description");
@@ -458,6 +458,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
       root["policy"]
           ? ResolveFile(reader, root["policy"], "policy", base_dir, models_dir)
           : DefaultFile(reader, models_dir, fs::path("gaits") / "train_periodic.jsonl", "policy");
+  if (root["fallback_policy"]) {
+    scenario.fallback_policy =
+        ResolveFile(reader, root["fallback_policy"], "fallback_policy", base_dir, models_dir);
+  }
   scenario.urdf = root["urdf"]
                       ? ResolveFile(reader, root["urdf"], "urdf", base_dir, models_dir)
                       : DefaultFile(reader, models_dir, fs::path("marlo") / "marlo.urdf", "urdf");
@@ -504,6 +508,7 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   diagrams::WalkingSimulationConfig config;
   config.controller.urdf = scenario.urdf;
   config.controller.policy = scenario.policy;
+  config.controller.fallback_policy = scenario.fallback_policy;
   config.controller.planar = scenario.planar;
   config.controller.speed_regulation_gain = scenario.speed_regulation_gain;
   config.controller.max_speedup = scenario.max_speedup;

@@ -12,6 +12,7 @@
 //   pushes:
 //     - {start: 6, duration: 0.35, force: 200, direction: forward}
 //   policy: gaits/train_periodic.jsonl
+//   fallback_policy: policies/speed_li.json   # optional (systems/policy/gait_policy.h)
 //   plant_options: {period: 0.001, friction: 0.6, integrator: semi_explicit_euler2}
 //
 // Every error (unknown key, wrong type, value out of range, missing file,
@@ -48,6 +49,7 @@ struct Scenario {
   std::vector<diagrams::SpeedSegment> speed_profile{{0.0, 0.0}};  // starts at 0, increasing
   std::vector<diagrams::Push> pushes;
   std::filesystem::path policy;                  // resolved, existing
+  std::filesystem::path fallback_policy;         // resolved, existing; empty: none
   std::filesystem::path urdf;                    // resolved, existing
   plants::MarloPlantOptions plant_options;       // .planar follows `plant`
   double log_period = 1e-3;                      // s

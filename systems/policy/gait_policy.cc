@@ -64,39 +64,18 @@ std::shared_ptr<const learning::Regressor> LoadGaitPolicy(const std::filesystem:
 }
 
 GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
-                       const GaitPolicyConfig& config, std::string name)
-    : LeafSystem(std::move(name)), regressor_(std::move(regressor)), config_(config) {
-  if (!regressor_) throw std::invalid_argument("GaitPolicy '" + get_name() + "': null regressor");
+                       const GaitPolicyConfig& config, std::string name,
+                       std::shared_ptr<const learning::Regressor> fallback)
+    : LeafSystem(std::move(name)), config_(config) {
   if (!(config_.max_speedup > 0) || !(config_.max_slowdown > 0)) {
     throw std::invalid_argument(
         "GaitPolicy '" + get_name() +
         "': max_speedup and max_slowdown must be positive (m/s per step), found " +
         std::to_string(config_.max_speedup) + " and " + std::to_string(config_.max_slowdown));
   }
-  if (regressor_->output_names() != AlphaNameList()) {
-    throw std::invalid_argument("GaitPolicy '" + get_name() + "': the regressor's " +
-                                std::to_string(regressor_->num_outputs()) +
-                                " outputs are not the 30 alpha coefficients alpha_theta_0 .. "
-                                "alpha_qKA_sw_5 in order");
-  }
-  for (const std::string& feature : regressor_->feature_names()) {
-    if (feature == "stance_leg_angle")
-      features_.push_back(Feature::kStanceLegAngle);
-    else if (feature == "stance_leg_rate")
-      features_.push_back(Feature::kStanceLegRate);
-    else if (feature == "previous_step_speed")
-      features_.push_back(Feature::kPreviousSpeed);
-    else if (feature == "commanded_speed")
-      features_.push_back(Feature::kCommandedSpeed);
-    else if (feature == "terrain_height")
-      features_.push_back(Feature::kTerrainHeight);
-    else {
-      throw std::invalid_argument("GaitPolicy '" + get_name() + "': unknown feature '" + feature +
-                                  "' (known: stance_leg_angle, stance_leg_rate, "
-                                  "previous_step_speed, commanded_speed, terrain_height)");
-    }
-    if (features_.back() == Feature::kPreviousSpeed) sees_previous_speed_ = true;
-  }
+  if (!regressor) throw std::invalid_argument("GaitPolicy '" + get_name() + "': null regressor");
+  primary_ = Check(std::move(regressor), "regressor");
+  if (fallback) fallback_ = Check(std::move(fallback), "fallback regressor");
   DeclareAbstractInputPort<ControlState>("control_state");
   DeclareAbstractInputPort<OperatorCommand>("command");
   DeclareAbstractInputPort<TerrainEstimate>("terrain", /*optional=*/true);
@@ -104,6 +83,38 @@ GaitPolicy::GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
                           DirectFeedthrough::All(), AlphaNameList());
   DeclareAbstractOutputPort<PolicyStatus>("policy_status", PolicyStatus{}, &GaitPolicy::CalcStatus,
                                           DirectFeedthrough::All());
+}
+
+GaitPolicy::Inputs GaitPolicy::Check(std::shared_ptr<const learning::Regressor> regressor,
+                                     const std::string& role) const {
+  if (regressor->output_names() != AlphaNameList()) {
+    throw std::invalid_argument("GaitPolicy '" + get_name() + "': the " + role + "'s " +
+                                std::to_string(regressor->num_outputs()) +
+                                " outputs are not the 30 alpha coefficients alpha_theta_0 .. "
+                                "alpha_qKA_sw_5 in order");
+  }
+  Inputs inputs;
+  for (const std::string& feature : regressor->feature_names()) {
+    if (feature == "stance_leg_angle")
+      inputs.features.push_back(Feature::kStanceLegAngle);
+    else if (feature == "stance_leg_rate")
+      inputs.features.push_back(Feature::kStanceLegRate);
+    else if (feature == "previous_step_speed")
+      inputs.features.push_back(Feature::kPreviousSpeed);
+    else if (feature == "commanded_speed")
+      inputs.features.push_back(Feature::kCommandedSpeed);
+    else if (feature == "terrain_height")
+      inputs.features.push_back(Feature::kTerrainHeight);
+    else {
+      throw std::invalid_argument("GaitPolicy '" + get_name() + "': the " + role +
+                                  " has an unknown feature '" + feature +
+                                  "' (known: stance_leg_angle, stance_leg_rate, "
+                                  "previous_step_speed, commanded_speed, terrain_height)");
+    }
+    if (inputs.features.back() == Feature::kPreviousSpeed) inputs.sees_previous_speed = true;
+  }
+  inputs.regressor = std::move(regressor);
+  return inputs;
 }
 
 double GaitPolicy::RegulatedSpeed(double previous_speed, double target_speed) const {
@@ -119,16 +130,30 @@ double GaitPolicy::RegulatedSpeed(double previous_speed, double target_speed) co
 
 PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorCommand& command,
                                   const TerrainEstimate* terrain) const {
+  PolicyStatus status = FeaturesFor(primary_, state, command, terrain);
+  if (status.clamped && fallback_.regressor) {
+    const PolicyStatus fallback = FeaturesFor(fallback_, state, command, terrain);
+    status.features = fallback.features;
+    status.fallback = true;
+  }
+  return status;
+}
+
+PolicyStatus GaitPolicy::FeaturesFor(const Inputs& inputs, const ControlState& state,
+                                     const OperatorCommand& command,
+                                     const TerrainEstimate* terrain) const {
+  const std::vector<Feature>& features = inputs.features;
+  const learning::Regressor& regressor = *inputs.regressor;
   PolicyStatus status;
-  status.features.resize(static_cast<Eigen::Index>(features_.size()));
+  status.features.resize(static_cast<Eigen::Index>(features.size()));
   // Before the first touchdown no step has been measured: unless the
   // estimator knows the speed of the walk it starts in, the walk is taken to
   // start on the commanded speed's gait.
   const double previous_speed =
       state.previous_step_speed_known ? state.previous_step_speed : command.target_speed;
-  for (std::size_t i = 0; i < features_.size(); ++i) {
+  for (std::size_t i = 0; i < features.size(); ++i) {
     double value = 0;
-    switch (features_[i]) {
+    switch (features[i]) {
       case Feature::kStanceLegAngle:
         value = state.stance_leg_angle_at_start;
         break;
@@ -139,20 +164,20 @@ PolicyStatus GaitPolicy::Features(const ControlState& state, const OperatorComma
         value = previous_speed;
         break;
       case Feature::kCommandedSpeed:
-        value = sees_previous_speed_ ? command.target_speed
-                                     : RegulatedSpeed(previous_speed, command.target_speed);
+        value = inputs.sees_previous_speed ? command.target_speed
+                                           : RegulatedSpeed(previous_speed, command.target_speed);
         break;
       case Feature::kTerrainHeight:
         value = terrain ? terrain->step_height : 0.0;
         break;
     }
     const Eigen::Index k = static_cast<Eigen::Index>(i);
-    const double lo = regressor_->feature_min()[k], hi = regressor_->feature_max()[k];
+    const double lo = regressor.feature_min()[k], hi = regressor.feature_max()[k];
     if (!std::isfinite(value)) value = 0.5 * (lo + hi);
     if (value < lo || value > hi) {
       status.clamped = true;
       status.clamped_features +=
-          (status.clamped_features.empty() ? "" : ",") + regressor_->feature_names()[i];
+          (status.clamped_features.empty() ? "" : ",") + regressor.feature_names()[i];
       value = std::clamp(value, lo, hi);
     }
     status.features[k] = value;
@@ -170,7 +195,7 @@ void GaitPolicy::CalcStatus(const Context& context, PolicyStatus* status) const 
 
 void GaitPolicy::CalcAlpha(const Context& context, Eigen::VectorXd* alpha) const {
   const PolicyStatus& status = GetOutputPort("policy_status").Eval<PolicyStatus>(context);
-  regressor_->Predict(status.features, *alpha);
+  (status.fallback ? fallback_ : primary_).regressor->Predict(status.features, *alpha);
 }
 
 }  // namespace marlo::systems

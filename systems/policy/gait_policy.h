@@ -16,6 +16,13 @@
 // known names, is refused. Features outside the trained range are clamped
 // to it, and the status says so.
 //
+// An optional fallback regressor (say the speed policy behind a transition
+// policy) chooses alpha for a step whose features lie outside the primary's
+// trained range, where the primary would only extrapolate from its clamped
+// edge: a 200 N push backward leaves the robot walking backward faster than
+// any transition gait starts (docs/learning.md). The fallback's own features
+// are computed and clamped the same way; the status says which one chose.
+//
 // Known feature names: stance_leg_angle, stance_leg_rate (at the step's
 // start), previous_step_speed, commanded_speed, terrain_height. When the
 // regressor does not see previous_step_speed (the interpolated libraries),
@@ -41,9 +48,10 @@
 namespace marlo::systems {
 
 struct PolicyStatus {
-  Eigen::VectorXd features;      // as fed to the regressor (after clamping)
-  bool clamped = false;          // some feature was outside the trained range
+  Eigen::VectorXd features;      // as fed to the regressor that chose (after clamping)
+  bool clamped = false;          // some feature was outside the primary's trained range
   std::string clamped_features;  // their names
+  bool fallback = false;         // so the fallback regressor chose alpha
 };
 
 struct GaitPolicyConfig {
@@ -64,9 +72,12 @@ std::shared_ptr<const learning::Regressor> InterpolateGaitLibrary(
 
 class GaitPolicy final : public LeafSystem {
  public:
+  // `fallback` may be null (no fallback: features are clamped).
   GaitPolicy(std::shared_ptr<const learning::Regressor> regressor,
-             const GaitPolicyConfig& config = {}, std::string name = "policy");
-  const learning::Regressor& regressor() const { return *regressor_; }
+             const GaitPolicyConfig& config = {}, std::string name = "policy",
+             std::shared_ptr<const learning::Regressor> fallback = nullptr);
+  const learning::Regressor& regressor() const { return *primary_.regressor; }
+  const learning::Regressor* fallback() const { return fallback_.regressor.get(); }
 
   // The regressor's input for a control state, command and terrain estimate.
   PolicyStatus Features(const ControlState& state, const OperatorCommand& command,
@@ -83,13 +94,22 @@ class GaitPolicy final : public LeafSystem {
     kCommandedSpeed,
     kTerrainHeight
   };
+  // A regressor and what its features are.
+  struct Inputs {
+    std::shared_ptr<const learning::Regressor> regressor;
+    std::vector<Feature> features;
+    bool sees_previous_speed = false;
+  };
+  Inputs Check(std::shared_ptr<const learning::Regressor> regressor, const std::string& role) const;
+  // Fills features, clamped and clamped_features for one regressor.
+  PolicyStatus FeaturesFor(const Inputs& inputs, const ControlState& state,
+                           const OperatorCommand& command, const TerrainEstimate* terrain) const;
   void CalcAlpha(const Context& context, Eigen::VectorXd* alpha) const;
   void CalcStatus(const Context& context, PolicyStatus* status) const;
 
-  std::shared_ptr<const learning::Regressor> regressor_;
   GaitPolicyConfig config_;
-  std::vector<Feature> features_;
-  bool sees_previous_speed_ = false;
+  Inputs primary_;
+  Inputs fallback_;  // regressor null: none
 };
 
 }  // namespace marlo::systems

@@ -53,6 +53,7 @@ TEST(ScenarioTest, DefaultsForAnEmptyMapping) {
   EXPECT_DOUBLE_EQ(s.log_period, 1e-3);
   EXPECT_DOUBLE_EQ(s.initial_speed, 0);
   EXPECT_EQ(s.seed, 0u);
+  EXPECT_TRUE(s.fallback_policy.empty());
 }
 
 TEST(ScenarioTest, ReadsEveryKey) {
@@ -70,6 +71,7 @@ pushes:
   - {start: 7, duration: 0.1, force: [10, -20, 5]}
   - {start: 8, duration: 0.2, force: 50, direction: left}
 policy: gaits/test_periodic.jsonl
+fallback_policy: policies/speed_li.json
 plant_options:
   period: 0.0005
   friction: 0.8
@@ -97,6 +99,7 @@ seed: 42
   EXPECT_EQ(s.pushes[1].force, Eigen::Vector3d(10, -20, 5));
   EXPECT_EQ(s.pushes[2].force, Eigen::Vector3d(0, 50, 0));
   EXPECT_EQ(s.policy, (kModels / "gaits" / "test_periodic.jsonl").lexically_normal());
+  EXPECT_EQ(s.fallback_policy, (kModels / "policies" / "speed_li.json").lexically_normal());
   EXPECT_DOUBLE_EQ(s.plant_options.period, 5e-4);
   EXPECT_DOUBLE_EQ(s.plant_options.contact.friction, 0.8);
   EXPECT_DOUBLE_EQ(s.plant_options.contact.stiffness, 3e6);
@@ -112,6 +115,7 @@ seed: 42
   EXPECT_FALSE(config.controller.planar);
   EXPECT_FALSE(config.plant.planar);
   EXPECT_EQ(config.controller.policy, s.policy);
+  EXPECT_EQ(config.controller.fallback_policy, s.fallback_policy);
   EXPECT_EQ(config.controller.urdf, s.urdf);
   EXPECT_EQ(config.terrain, s.terrain);
   EXPECT_EQ(config.speed_profile.size(), 3u);
@@ -315,6 +319,10 @@ TEST_F(ScenarioFileTest, MissingFilesAreErrors) {
                                                   "\"gaits/nothing_here.jsonl\" (tried "),
                         HasSubstr((dir_ / "gaits/nothing_here.jsonl").string()),
                         HasSubstr((kModels / "gaits/nothing_here.jsonl").string()))));
+  const fs::path fallback = Write("f.yaml", "fallback_policy: policies/none.json\n");
+  EXPECT_THAT([&] { LoadScenario(fallback, kModels); },
+              ThrowsMessage<ScenarioError>(
+                  HasSubstr("fallback_policy (line 1): file not found: \"policies/none.json\"")));
   const fs::path terrain = Write("t.yaml", "terrain_file: no_such_terrain.yaml\n");
   EXPECT_THAT([&] { LoadScenario(terrain, kModels); },
               ThrowsMessage<ScenarioError>(HasSubstr("terrain_file (line 1): file not found")));

@@ -88,6 +88,52 @@ TEST(GaitPolicyTest, ClampsFeaturesOutsideTheTrainedRangeAndSaysSo) {
   EXPECT_EQ(policy.GetOutputPort("alpha").Eval(*context)[0], 1.0);
 }
 
+// A speed policy over [lo, hi] whose every alpha element equals `value`.
+std::shared_ptr<learning::Regressor> ConstantPolicy(double lo, double hi, double value) {
+  auto li = std::make_shared<learning::LinearInterpolator>("commanded_speed", Alpha());
+  Eigen::MatrixXd x(2, 1), y = Eigen::MatrixXd::Constant(2, 30, value);
+  x << lo, hi;
+  li->Fit(x, y);
+  return li;
+}
+
+TEST(GaitPolicyTest, TheFallbackChoosesWhereThePrimaryWouldClamp) {
+  // The primary knows -0.4 .. 0.6 m/s, the fallback -1.2 .. 1.2.
+  GaitPolicy policy(ConstantPolicy(-0.4, 0.6, 7.0), {}, "policy", ConstantPolicy(-1.2, 1.2, 9.0));
+  ASSERT_NE(policy.fallback(), nullptr);
+  auto context = policy.CreateDefaultContext();
+  ControlState state;
+  state.step_index = 3;
+  state.previous_step_speed_known = true;
+  const auto step = [&](double previous_speed, double target) {
+    state.previous_step_speed = previous_speed;
+    policy.GetInputPort("control_state").FixValue(context.get(), state);
+    policy.GetInputPort("command").FixValue(context.get(), OperatorCommand{target, false});
+    return policy.GetOutputPort("policy_status").Eval<PolicyStatus>(*context);
+  };
+  PolicyStatus status = step(0.4, 0.5);  // inside: the primary
+  EXPECT_FALSE(status.clamped);
+  EXPECT_FALSE(status.fallback);
+  EXPECT_EQ(policy.GetOutputPort("alpha").Eval(*context)[11], 7.0);
+  status = step(0.9, 0.9);  // a walk at 0.9 m/s: outside the primary's range
+  EXPECT_TRUE(status.clamped);
+  EXPECT_EQ(status.clamped_features, "commanded_speed");
+  EXPECT_TRUE(status.fallback);
+  EXPECT_EQ(status.features[0], 0.9);  // the fallback's own feature, not clamped
+  EXPECT_EQ(policy.GetOutputPort("alpha").Eval(*context)[11], 9.0);
+  // Without a fallback the same step is clamped to the primary's edge.
+  GaitPolicy alone(ConstantPolicy(-0.4, 0.6, 7.0));
+  EXPECT_EQ(alone.fallback(), nullptr);
+  auto alone_context = alone.CreateDefaultContext();
+  alone.GetInputPort("control_state").FixValue(alone_context.get(), state);
+  alone.GetInputPort("command").FixValue(alone_context.get(), OperatorCommand{0.9, false});
+  const PolicyStatus& clamped =
+      alone.GetOutputPort("policy_status").Eval<PolicyStatus>(*alone_context);
+  EXPECT_TRUE(clamped.clamped);
+  EXPECT_FALSE(clamped.fallback);
+  EXPECT_EQ(clamped.features[0], 0.6);
+}
+
 TEST(GaitPolicyTest, RefusesRegressorsOfTheWrongShape) {
   auto wrong_outputs = std::make_shared<learning::LinearInterpolator>(
       "commanded_speed", std::vector<std::string>{"a", "b"});
@@ -97,6 +143,13 @@ TEST(GaitPolicyTest, RefusesRegressorsOfTheWrongShape) {
   auto wrong_feature = std::make_shared<learning::LinearInterpolator>("wind_speed", Alpha());
   EXPECT_THAT([&] { GaitPolicy p(wrong_feature); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("unknown feature 'wind_speed'")));
+  // A fallback is held to the same shape, and the message says which one failed.
+  EXPECT_THAT([&] { GaitPolicy p(SpeedPolicy(), {}, "policy", wrong_outputs); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "GaitPolicy 'policy': the fallback regressor's 2 outputs are not the 30 alpha")));
+  EXPECT_THAT([&] { GaitPolicy p(SpeedPolicy(), {}, "policy", wrong_feature); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("the fallback regressor has an unknown feature 'wind_speed'")));
 }
 
 TEST(GaitPolicyTest, InterpolatesTheShippedLibrary) {

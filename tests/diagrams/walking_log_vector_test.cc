@@ -1,0 +1,44 @@
+#include "diagrams/walking_log_vector.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "diagrams/walking_simulation.h"
+#include "systems/estimators/control_state.h"
+#include "systems/policy/gait_policy.h"
+
+namespace marlo::diagrams {
+namespace {
+
+int Column(const std::string& name) {
+  const auto columns = WalkingLogColumns();
+  return static_cast<int>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+}
+
+// The policy columns say which policy chose the step, and are NaN where the
+// diagram has no policy status to log.
+TEST(WalkingLogVectorTest, LogsWhetherThePolicyClampedOrFellBack) {
+  WalkingLogVector row(std::make_shared<const plants::Terrain>(plants::Terrain::Flat()), 0.35);
+  auto context = row.CreateDefaultContext();
+  row.GetInputPort("control_state").FixValue(context.get(), systems::ControlState{});
+  row.GetInputPort("motor_torque").FixValue(context.get(), Eigen::VectorXd::Zero(6));
+  row.GetInputPort("command").FixValue(context.get(), systems::OperatorCommand{0.5, false});
+  const int clamped = Column("policy_clamped"), fallback = Column("policy_fallback");
+  ASSERT_LT(fallback, static_cast<int>(WalkingLogColumns().size()));
+  EXPECT_TRUE(std::isnan(row.get_output_port(0).Eval(*context)[clamped]));
+  EXPECT_TRUE(std::isnan(row.get_output_port(0).Eval(*context)[fallback]));
+  systems::PolicyStatus status;
+  status.clamped = true;
+  status.fallback = true;
+  row.GetInputPort("policy_status").FixValue(context.get(), status);
+  EXPECT_EQ(row.get_output_port(0).Eval(*context)[clamped], 1.0);
+  EXPECT_EQ(row.get_output_port(0).Eval(*context)[fallback], 1.0);
+  status.fallback = false;
+  row.GetInputPort("policy_status").FixValue(context.get(), status);
+  EXPECT_EQ(row.get_output_port(0).Eval(*context)[fallback], 0.0);
+}
+
+}  // namespace
+}  // namespace marlo::diagrams
