@@ -19,7 +19,7 @@ extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
 
 int main(int argc, char** argv) {
   CLI::App app{"Runs the MARLO walking controller against the robot over UDP"};
-  std::string robot = "127.0.0.1:7700", out_dir, policy;
+  std::string robot = "127.0.0.1:7700", out_dir, policy, fallback_policy;
   std::string scenario_file =
       (marlo::sim::DefaultModelsDir() / "scenarios" / "planar_walk_0.8.yaml").string();
   std::optional<double> speed;
@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
                  "controller settings, policy and speed profile from this scenario")
       ->capture_default_str();
   app.add_option("--policy", policy, "gait library or learned policy (overrides the scenario's)");
+  app.add_option("--fallback-policy", fallback_policy,
+                 "policy for steps outside --policy's trained range (overrides the scenario's)");
   app.add_option("--speed", speed, "constant commanded speed, m/s (overrides the scenario's)")
       ->check(CLI::Range(-marlo::sim::kMaxScenarioSpeed, marlo::sim::kMaxScenarioSpeed));
   app.add_option("--duration", duration, "seconds of robot time")
@@ -54,6 +56,7 @@ int main(int argc, char** argv) {
     marlo::hw::HardwareRunOptions options;
     options.config.controller = sim.controller;
     if (!policy.empty()) options.config.controller.policy = policy;
+    if (!fallback_policy.empty()) options.config.controller.fallback_policy = fallback_policy;
     options.config.speed_profile = sim.speed_profile;
     if (speed) options.config.speed_profile = {{0.0, *speed}};
     options.config.log_period = sim.log_period;
