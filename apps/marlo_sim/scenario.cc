@@ -334,7 +334,7 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   reader.RequireMap(map, path);
   reader.CheckKeys(map, path,
                    {"period", "friction", "stiffness", "dissipation", "transition_velocity",
-                    "integrator", "accuracy"});
+                    "spin_friction", "integrator", "accuracy"});
   const auto at = [&](const char* key) { return path + "." + key; };
   // The ranges are MarloPlantOptions::Validate's, so the message can name the key.
   if (map["period"]) options->period = reader.Range(map["period"], at("period"), 1e-4, 2e-3, "s");
@@ -351,6 +351,14 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   if (map["transition_velocity"]) {
     options->contact.transition_velocity =
         reader.Range(map["transition_velocity"], at("transition_velocity"), 0, 10, "m/s", true);
+  }
+  if (map["spin_friction"]) {
+    const std::string value = reader.String(map["spin_friction"], at("spin_friction"));
+    if (value != "true" && value != "false") {
+      reader.Fail(at("spin_friction"), map["spin_friction"],
+                  "expected true or false, found \"" + value + "\"");
+    }
+    options->contact.spin_friction = value == "true";
   }
   if (map["integrator"])
     options->integrator = ReadIntegrator(reader, map["integrator"], at("integrator"));

@@ -547,6 +547,7 @@ MarloGroundTruth MarloMultibody::GroundTruth() const {
         ToEigen(m.matter.getMobilizedBody(shin.body).getBodyTransform(s) * shin.X_BL.p());
     g.foot_velocity[leg] = ToEigen(body.findStationVelocityInGround(s, fc.station));
     g.foot_contact_force[leg] = ToEigen(contacts[leg].force_on_foot);
+    g.foot_contact_torque[leg] = ToEigen(contacts[leg].torque_on_foot);
     g.foot_in_contact[leg] = contacts[leg].touching;
     g.foot_penetration[leg] = contacts[leg].penetration;
   }

@@ -57,6 +57,8 @@ struct MarloGroundTruth {
   std::array<Eigen::Vector3d, 2> foot_position{};       // sphere centres, [LegIndex]
   std::array<Eigen::Vector3d, 2> foot_velocity{};
   std::array<Eigen::Vector3d, 2> foot_contact_force{};  // terrain on foot, world, N
+  // The contact's spin friction on the foot, world, N m (along the normal).
+  std::array<Eigen::Vector3d, 2> foot_contact_torque{};
   std::array<bool, 2> foot_in_contact{};
   std::array<double, 2> foot_penetration{};  // m, > 0 when in contact
   double kinetic_energy = 0;

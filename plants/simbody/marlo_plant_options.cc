@@ -41,6 +41,8 @@ void MarloPlantOptions::Validate() const {
           "contact.tangential_stiffness", "a finite value > 0 N/m", contact.tangential_stiffness);
   Require(Finite(contact.tangential_damping) && contact.tangential_damping >= 0,
           "contact.tangential_damping", "a finite value >= 0 N s/m", contact.tangential_damping);
+  Require(Finite(contact.spin_transition_rate) && contact.spin_transition_rate > 0,
+          "contact.spin_transition_rate", "a finite value > 0 rad/s", contact.spin_transition_rate);
 }
 
 std::string ToString(IntegratorKind kind) {

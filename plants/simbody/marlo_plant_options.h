@@ -34,6 +34,15 @@ struct ContactParameters {
   // holds a planted foot and slips once it would exceed mu f_n.
   double tangential_stiffness = 5e4;  // N/m
   double tangential_damping = 2e3;    // N s/m
+  // kPenaltyTerrain: the torsional (spin) friction of the sphere's contact
+  // patch, a Hertz circle of radius a = sqrt(R d) under a pressure
+  // p ~ sqrt(1 - r^2/a^2): Coulomb friction on it resists spinning about the
+  // normal with at most (3 pi / 16) mu f_n a. Without it the contact is a
+  // point that lets the robot turn freely about a stance foot
+  // (docs/plant.md). Below spin_transition_rate the torque is a smooth
+  // function of the spin rate, as the tangential force of a new contact is.
+  bool spin_friction = true;
+  double spin_transition_rate = 0.05;  // rad/s
 };
 
 enum class IntegratorKind {

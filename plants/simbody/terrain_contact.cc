@@ -71,6 +71,13 @@ FootContactState TerrainContactForce::Evaluate(const SimTK::State& state, int fo
     f_t = -limit / std::sqrt(speed * speed + vt * vt) * v_t;
   }
   out.force_on_foot = f_n * n + f_t;
+  if (p_.spin_friction) {
+    const double patch_radius = std::sqrt(f.radius * depth);
+    const double max_torque = 3 * SimTK::Pi / 16 * p_.friction * f_n * patch_radius;
+    const double spin = SimTK::dot(body.getBodyAngularVelocity(state), n);
+    const double w = p_.spin_transition_rate;
+    out.torque_on_foot = -max_torque * spin / std::sqrt(spin * spin + w * w) * n;
+  }
   out.elastic_energy = 0.4 * p_.stiffness * std::pow(depth, 2.5) + anchor_energy;
   return out;
 }
@@ -84,6 +91,7 @@ void TerrainContactForce::calcForce(const SimTK::State& state,
     const SimTK::MobilizedBody& body = matter_.getMobilizedBody(feet_[i].body);
     body.applyForceToBodyPoint(state, ~body.getBodyTransform(state) * c.point, c.force_on_foot,
                                body_forces);
+    body.applyBodyTorque(state, c.torque_on_foot, body_forces);
   }
 }
 

@@ -27,11 +27,12 @@ namespace marlo::plants::simbody_internal {
 
 struct FootContactState {
   bool touching = false;
-  double penetration = 0;        // m
-  SimTK::Vec3 point{0};          // contact point on the terrain, world
-  SimTK::Vec3 normal{0, 0, 1};   // terrain normal there
-  SimTK::Vec3 force_on_foot{0};  // world, N
-  double elastic_energy = 0;     // J stored in the normal and anchor springs
+  double penetration = 0;         // m
+  SimTK::Vec3 point{0};           // contact point on the terrain, world
+  SimTK::Vec3 normal{0, 0, 1};    // terrain normal there
+  SimTK::Vec3 force_on_foot{0};   // world, N, at `point`
+  SimTK::Vec3 torque_on_foot{0};  // world, N m: the spin friction, along `normal`
+  double elastic_energy = 0;      // J stored in the normal and anchor springs
 };
 
 class TerrainContactForce : public SimTK::Force::Custom::Implementation {

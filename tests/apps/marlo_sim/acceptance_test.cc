@@ -1,4 +1,4 @@
-// The acceptance scenarios of issue 5 (planar plant), each run through
+// The acceptance scenarios of issue 5 (planar plant) and of the 3D plant, each run through
 // RunScenario, the path `marlo-sim` takes. Each run's outputs stay in
 // <build>/acceptance/<scenario>/ (log.csv, diagram.dot, summary.json) for
 // inspection; the assertions read the summary.
@@ -102,7 +102,7 @@ TEST(SpeedProfileAcceptance, TracksZeroOneMinusHalfZero) {
 class PushAcceptance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
-  const RunResult result = RunAcceptance("planar_push_" + GetParam());
+  const RunResult result = RunAcceptance(GetParam());
   EXPECT_NEAR(result.summary.max_push_force_n, 200, 1e-9);
   // "While walking at 0.5 m/s": the same log scored with the segment split
   // at the push, so the first segment is the steady walk before it.
@@ -120,8 +120,14 @@ TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
             << split.segments[1].mean_error_mps << " m/s\n";
 }
 
+// The 3D plant survives the backward push; the forward one still ends in a
+// fall (docs/walking-controller.md).
 INSTANTIATE_TEST_SUITE_P(WalkingAtHalfAMetrePerSecond, PushAcceptance,
-                         ::testing::Values("forward", "backward"));
+                         ::testing::Values("planar_push_forward", "planar_push_backward",
+                                           "3d_push_backward"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 class SlopeAcceptance : public ::testing::TestWithParam<std::string> {};
 
@@ -150,6 +156,17 @@ TEST(Walk3DAcceptance, WalksTwentySecondsOnFlatGround) {
   const RunSummary s = RunAcceptance("3d_walk_0.5").summary;
   EXPECT_GT(s.steps, static_cast<int>(s.duration_s / 0.7));
   EXPECT_GT(s.distance_m, 5.0);
+}
+
+// As the planar slope scenarios ask; the 10 deg downhill still ends in a fall.
+TEST(Walk3DAcceptance, WalksOntoATenDegreeUphillSlope) {
+  const RunSummary s = RunAcceptance("3d_slope_up10").summary;
+  EXPECT_GT(s.distance_m, 4.0);
+}
+
+TEST(Walk3DAcceptance, WalksTwentySecondsOverRandomBlocks) {
+  const RunSummary s = RunAcceptance("3d_random_terrain").summary;
+  EXPECT_GT(s.distance_m, 8.0);
 }
 
 }  // namespace

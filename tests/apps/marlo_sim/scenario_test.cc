@@ -54,6 +54,7 @@ TEST(ScenarioTest, DefaultsForAnEmptyMapping) {
   EXPECT_DOUBLE_EQ(s.initial_speed, 0);
   EXPECT_EQ(s.seed, 0u);
   EXPECT_TRUE(s.fallback_policy.empty());
+  EXPECT_TRUE(s.plant_options.contact.spin_friction);
 }
 
 TEST(ScenarioTest, ReadsEveryKey) {
@@ -78,6 +79,7 @@ plant_options:
   stiffness: 3e6
   dissipation: 1.0
   transition_velocity: 0.02
+  spin_friction: false
   integrator: runge_kutta_merson
   accuracy: 1e-4
 log_period: 0.01
@@ -105,6 +107,7 @@ seed: 42
   EXPECT_DOUBLE_EQ(s.plant_options.contact.stiffness, 3e6);
   EXPECT_DOUBLE_EQ(s.plant_options.contact.dissipation, 1.0);
   EXPECT_DOUBLE_EQ(s.plant_options.contact.transition_velocity, 0.02);
+  EXPECT_FALSE(s.plant_options.contact.spin_friction);
   EXPECT_EQ(s.plant_options.integrator, plants::IntegratorKind::kRungeKuttaMerson);
   EXPECT_DOUBLE_EQ(s.plant_options.accuracy, 1e-4);
   EXPECT_DOUBLE_EQ(s.log_period, 0.01);
@@ -294,6 +297,8 @@ TEST(ScenarioTest, OutOfRangeValuesAreErrors) {
               "expected a number in (0, 1e+12] N/m^1.5");
   ExpectError("plant_options: {accuracy: 0.5}\n", "plant_options.accuracy (line 1)",
               "expected a number in (0, 0.1]");
+  ExpectError("plant_options: {spin_friction: maybe}\n", "plant_options.spin_friction (line 1)",
+              "expected true or false, found \"maybe\"");
   ExpectError("plant_options: {integrator: leapfrog}\n", "plant_options.integrator (line 1)",
               "expected semi_explicit_euler2, semi_explicit_euler, runge_kutta3");
   ExpectError("log_period: 0\n", "log_period (line 1)", "expected a number in [0.0001, 1] s");

@@ -174,6 +174,47 @@ TEST_P(MarloBothPlantsTest, StandsOnItsFeetWithTheTorsoFixture) {
   EXPECT_NEAR(m.imu_linear_acceleration[2], o.gravity, 0.05);
 }
 
+// The sphere's contact patch (Hertz: radius sqrt(R d)) resists spinning about
+// the normal with at most (3 pi / 16) mu f_n sqrt(R d); a turning robot feels
+// it against its turn at both feet. Off, or on the planar plant (which cannot
+// turn), there is none.
+TEST(MarloMultibodyTest, SpinFrictionOpposesTheFeetsTurn) {
+  for (const bool spin : {true, false}) {
+    MarloPlantOptions o = Options(false);
+    o.contact.spin_friction = spin;
+    MarloMultibody robot(Marlo(), Terrain::Flat(), o);
+    MarloPose pose = robot.StandingPose(0.9, 0, 0, 0.002);
+    const double yaw_rate = 0.5;  // rad/s, the joints at rest: every link turns with it
+    pose.torso_angular_velocity = Eigen::Vector3d(0, 0, yaw_rate);
+    robot.SetPose(pose);
+    const MarloGroundTruth g = robot.GroundTruth();
+    const double radius = Marlo().contacts.at(0).radius;
+    for (int leg = 0; leg < 2; ++leg) {
+      SCOPED_TRACE(std::string(spin ? "spin friction" : "none") + ", leg " + std::to_string(leg));
+      ASSERT_TRUE(g.foot_in_contact[leg]);
+      const double f_n = g.foot_contact_force[leg].z();
+      const double w = o.contact.spin_transition_rate;
+      const double expected = spin ? -3 * M_PI / 16 * o.contact.friction * f_n *
+                                         std::sqrt(radius * g.foot_penetration[leg]) * yaw_rate /
+                                         std::sqrt(yaw_rate * yaw_rate + w * w)
+                                   : 0.0;
+      EXPECT_GT(f_n, 100.0);
+      EXPECT_NEAR(g.foot_contact_torque[leg].z(), expected, 1e-9 * std::abs(expected) + 1e-15);
+      EXPECT_EQ(g.foot_contact_torque[leg].x(), 0.0);
+      EXPECT_EQ(g.foot_contact_torque[leg].y(), 0.0);
+      if (spin) {
+        EXPECT_LT(g.foot_contact_torque[leg].z(), -0.1);  // about a newton metre
+      }
+    }
+  }
+  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true));
+  planar.SetPose(planar.StandingPose(0.9, 0, 0, 0.002));
+  for (int leg = 0; leg < 2; ++leg) {
+    EXPECT_TRUE(planar.GroundTruth().foot_in_contact[leg]);
+    EXPECT_EQ(planar.GroundTruth().foot_contact_torque[leg].norm(), 0.0);
+  }
+}
+
 TEST(MarloPlanarTest, RollYawAndLateralPositionStayExactlyZero) {
   MarloMultibody robot(Marlo(), Terrain::Flat(), Options(true));
   robot.SetPose(robot.StandingPose(0.85, 0, 0, 0.002));
@@ -284,6 +325,12 @@ TEST(MarloMultibodyTest, RejectsBadOptionsAndInputs) {
   EXPECT_NE(MessageOf([&] {
               MarloMultibody(Marlo(), Terrain::Flat(), o);
             }).find("MarloPlantOptions.contact.friction"),
+            std::string::npos);
+  o = {};
+  o.contact.spin_transition_rate = 0;
+  EXPECT_NE(MessageOf([&] { MarloMultibody(Marlo(), Terrain::Flat(), o); })
+                .find("MarloPlantOptions.contact.spin_transition_rate: expected a finite value > 0 "
+                      "rad/s"),
             std::string::npos);
   o = {};
   o.contact.model = ContactModel::kSimbodyHalfSpace;
