@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -488,6 +489,23 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "|\n"
      << "|---|---|---|---|---|---|\n";
   constexpr double kRad = 180.0 / 3.14159265358979323846;
+  auto simulate_start = [&](const std::string& name, const PerturbedStart& start) {
+    std::ostringstream yaml;
+    yaml << "description: " << start.id << " with " << name
+         << "\nplant: planar\nduration: " << recovery_run
+         << "\nterrain_file: terrains/flat.yaml\nspeed: " << start.to
+         << "\ninitial_gait_speed: " << start.from
+         << "\ninitial_perturbation: {d_theta: " << start.perturbation.d_theta * kRad
+         << ", d_theta_rate: " << start.perturbation.d_theta_rate * kRad
+         << ", d_stance_leg_rate: " << start.perturbation.d_stance_leg_rate * kRad
+         << ", d_swing_leg_rate: " << start.perturbation.d_swing_leg_rate * kRad
+         << "}\npolicy: " << policy(name).string() << "\n";
+    std::string dir = start.id;
+    std::replace_if(
+        dir.begin(), dir.end(), [](char c) { return !std::isalnum(c); }, '_');
+    return Simulate(name + " " + start.id, yaml.str(), models,
+                    work / ("perturbed_" + name + "_" + dir));
+  };
   for (const PerturbedStart& start : starts) {
     std::string optimal;
     for (double v : start.optimal_steps) optimal += Fixed(v, 2) + " ";
@@ -496,21 +514,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     for (const auto& name : {std::string("speed_li"), std::string("transition_nn"),
                              std::string("transition_svr"), std::string("unified_nn")}) {
       if (policy(name).empty()) continue;
-      std::ostringstream yaml;
-      yaml << "description: " << start.id << " with " << name
-           << "\nplant: planar\nduration: " << recovery_run
-           << "\nterrain_file: terrains/flat.yaml\nspeed: " << start.to
-           << "\ninitial_gait_speed: " << start.from
-           << "\ninitial_perturbation: {d_theta: " << start.perturbation.d_theta * kRad
-           << ", d_theta_rate: " << start.perturbation.d_theta_rate * kRad
-           << ", d_stance_leg_rate: " << start.perturbation.d_stance_leg_rate * kRad
-           << ", d_swing_leg_rate: " << start.perturbation.d_swing_leg_rate * kRad
-           << "}\npolicy: " << policy(name).string() << "\n";
-      std::string dir = start.id;
-      std::replace_if(
-          dir.begin(), dir.end(), [](char c) { return !std::isalnum(c); }, '_');
-      const Run run = Simulate(name + " " + start.id, yaml.str(), models,
-                               work / ("perturbed_" + name + "_" + dir));
+      const Run run = simulate_start(name, start);
       const std::vector<double> speeds = StepSpeeds(run);
       std::string shown;
       for (std::size_t k = 0; k < std::min<std::size_t>(8, speeds.size()); ++k) {
@@ -521,6 +525,37 @@ int WriteResultsReport(const ResultsReportOptions& options) {
          << (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") << " | "
          << StepsToConverge(speeds, start.to, kWideBand, s.fell) << " | "
          << StepsToConverge(speeds, start.to, kConvergedBand, s.fell) << " | " << shown << "|\n";
+    }
+  }
+  // The paper's claim on every testing perturbation, not only the largest.
+  if (!options.quick && !starts.empty()) {
+    const std::vector<PerturbedStart> every =
+        LargestPerturbations(test_transitions, std::numeric_limits<std::size_t>::max());
+    md << "\nEvery perturbed start of the testing set (" << every.size()
+       << "), the same runs: within one step more than the optimal gait means converged by "
+          "step 4.\n\n"
+       << "| policy | starts | fell | converged by step 4 (0.1 m/s) | (0.05 m/s) | most steps "
+          "(0.1 m/s) | later than step 4 (0.1 m/s) |\n"
+       << "|---|---|---|---|---|---|---|\n";
+    for (const auto& name : {std::string("transition_nn"), std::string("speed_li")}) {
+      if (policy(name).empty()) continue;
+      int fell = 0, wide = 0, narrow = 0, most = 0;
+      std::string late;
+      for (const PerturbedStart& start : every) {
+        const Run run = simulate_start(name, start);
+        const std::vector<double> speeds = StepSpeeds(run);
+        const bool f = run.result.summary.fell;
+        const int w = StepsToConverge(speeds, start.to, kWideBand, f);
+        const int n = StepsToConverge(speeds, start.to, kConvergedBand, f);
+        fell += f;
+        wide += w > 0 && w <= 4;
+        narrow += n > 0 && n <= 4;
+        most = (w < 0 || most < 0) ? -1 : std::max(most, w);
+        if (w < 0 || w > 4)
+          late += (late.empty() ? "" : ", ") + start.id + " (" + std::to_string(w) + ")";
+      }
+      md << "| " << name << " | " << every.size() << " | " << fell << " | " << wide << " | "
+         << narrow << " | " << most << " | " << (late.empty() ? "none" : late) << " |\n";
     }
   }
   if (starts.empty()) md << "(no transition testing library with perturbations)\n";
