@@ -27,8 +27,8 @@ ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
                   loop.log_row->GetInputPort("control_state"));
   builder.Connect(torque, loop.log_row->GetInputPort("motor_torque"));
   builder.Connect(command, loop.log_row->GetInputPort("command"));
-  builder.Connect(loop.controller->GetOutputPort("policy_status"),
-                  loop.log_row->GetInputPort("policy_status"));
+  builder.Connect(loop.controller->GetOutputPort("supervisor_status"),
+                  loop.log_row->GetInputPort("supervisor_status"));
   builder.Connect(loop.log_row->get_output_port(0), loop.log->get_input_port(0));
   builder.ExportOutput(loop.controller->GetOutputPort("supervisor_status"), "supervisor_status");
   return loop;

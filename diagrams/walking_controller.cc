@@ -72,6 +72,8 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   builder.Connect(estimator->GetOutputPort("control_state"),
                   supervisor->GetInputPort("control_state"));
   builder.Connect(policy->GetOutputPort("alpha"), supervisor->GetInputPort("alpha"));
+  builder.Connect(policy->GetOutputPort("policy_status"),
+                  supervisor->GetInputPort("policy_status"));
   builder.Connect(estimator->GetOutputPort("control_state"),
                   tracker->GetInputPort("control_state"));
   builder.Connect(supervisor->GetOutputPort("tracker_command"),

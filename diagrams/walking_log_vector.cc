@@ -4,8 +4,8 @@
 
 #include "diagrams/walking_simulation.h"
 #include "plants/simbody/marlo_multibody.h"
+#include "systems/controllers/gait_supervisor.h"
 #include "systems/estimators/control_state.h"
-#include "systems/policy/gait_policy.h"
 
 namespace marlo::diagrams {
 
@@ -15,9 +15,9 @@ std::vector<std::string> WalkingLogColumns() {
   for (const char* prefix : {"q_", "dq_", "tau_"}) {
     for (auto name : systems::kMotorNames) columns.push_back(prefix + std::string(name));
   }
-  for (const char* name : {"theta", "dtheta", "phase", "stance", "step", "v_cmd", "v_measured",
-                           "v_hip", "push_x", "push_y", "push_z", "terrain_under_torso",
-                           "policy_clamped", "policy_fallback"}) {
+  for (const char* name :
+       {"theta", "dtheta", "phase", "stance", "step", "v_cmd", "v_measured", "v_hip", "push_x",
+        "push_y", "push_z", "terrain_under_torso", "policy_clamped", "policy_fallback"}) {
     columns.push_back(name);
   }
   return columns;
@@ -31,7 +31,7 @@ WalkingLogVector::WalkingLogVector(std::shared_ptr<const plants::Terrain> terrai
   DeclareVectorInputPort("motor_torque", systems::kNumMotors);
   DeclareAbstractInputPort<systems::OperatorCommand>("command");
   DeclareVectorInputPort("push", 3, {{}, /*optional=*/true});
-  DeclareAbstractInputPort<systems::PolicyStatus>("policy_status", /*optional=*/true);
+  DeclareAbstractInputPort<systems::SupervisorStatus>("supervisor_status", /*optional=*/true);
   DeclareVectorOutputPort("row", static_cast<int>(WalkingLogColumns().size()),
                           &WalkingLogVector::CalcRow, systems::DirectFeedthrough::All(),
                           WalkingLogColumns());
@@ -73,11 +73,12 @@ void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd*
   (*row)[i++] = pose ? pose->torso_linear_velocity.x() : nan;
   for (int k = 0; k < 3; ++k) (*row)[i++] = push[k];
   (*row)[i++] = pose ? terrain_->Height(pose->torso_position.x(), pose->torso_position.y()) : nan;
-  const systems::InputPort& policy_port = GetInputPort("policy_status");
-  const systems::PolicyStatus* policy =
-      policy_port.HasValue(context) ? &policy_port.Eval<systems::PolicyStatus>(context) : nullptr;
-  (*row)[i++] = policy ? static_cast<double>(policy->clamped) : nan;
-  (*row)[i++] = policy ? static_cast<double>(policy->fallback) : nan;
+  const systems::InputPort& supervisor_port = GetInputPort("supervisor_status");
+  const systems::SupervisorStatus* supervisor =
+      supervisor_port.HasValue(context) ? &supervisor_port.Eval<systems::SupervisorStatus>(context)
+                                        : nullptr;
+  (*row)[i++] = supervisor ? static_cast<double>(supervisor->policy_clamped) : nan;
+  (*row)[i++] = supervisor ? static_cast<double>(supervisor->policy_fallback) : nan;
 }
 
 }  // namespace marlo::diagrams

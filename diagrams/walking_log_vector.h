@@ -10,15 +10,16 @@
 //   motor_torque [6] -----------------> | WalkingLogVector | --> row [WalkingLogColumns().size()]
 //   command (OperatorCommand) --------> |                  |
 //   push [3] -------------------------> |                  |
-//   policy_status (PolicyStatus) -----> +------------------+
+//   supervisor_status ----------------> +------------------+
 //
 // ground_truth and push are optional: the hardware diagram has neither (the
 // robot's pose is not measured, pushes are not known). Without ground truth
 // the base pose, v_hip and terrain_under_torso are NaN and q_/dq_ are the
 // encoder angles and rates of the controller's estimate; without push, 0.
-// policy_status (optional; without it NaN) gives policy_clamped (1: a feature
-// of the step was outside the policy's trained range) and policy_fallback
-// (1: the fallback policy chose the step's gait).
+// supervisor_status (SupervisorStatus, optional; without it NaN) gives
+// policy_clamped (1: a feature of the step was outside the policy's trained
+// range) and policy_fallback (1: the fallback policy chose the step's gait),
+// as the supervisor latched them with the step's alpha.
 
 #include <memory>
 

@@ -17,6 +17,7 @@ GaitSupervisor::GaitSupervisor(const GaitSupervisorConfig& config, std::string n
   DeclareAbstractInputPort<ControlState>("control_state");
   DeclareAbstractInputPort<OperatorCommand>("command");
   DeclareVectorInputPort("alpha", gait::kAlphaSize);
+  DeclareAbstractInputPort<PolicyStatus>("policy_status", /*optional=*/true);
   DeclareAbstractState(Memory{});
   // One decision per state, memoized; both outputs and the update read it.
   DeclareAbstractOutputPort<Memory>(
@@ -96,6 +97,12 @@ GaitSupervisor::Memory GaitSupervisor::Decide(const Context& context) const {
       const Eigen::VectorXd& alpha = GetInputPort("alpha").Eval(context);
       tracker.alpha = Rebase(alpha, state, command.target_speed);
       tracker.step_index = state.step_index;
+      const InputPort& policy_port = GetInputPort("policy_status");
+      if (policy_port.HasValue(context)) {
+        const PolicyStatus& policy = policy_port.Eval<PolicyStatus>(context);
+        status.policy_clamped = policy.clamped;
+        status.policy_fallback = policy.fallback;
+      }
     }
     tracker.mode = ControllerMode::kWalk;
     status.mode = ControllerMode::kWalk;

@@ -5,7 +5,8 @@
 //  control_state ---> |                | ---> tracker_command (TrackerCommand)
 //  command ---------> | GaitSupervisor | ---> supervisor_status (SupervisorStatus)
 //  alpha [30] ------> |   (period h)   |
-//                     +----------------+
+//  policy_status ---> |                |
+//  (optional)         +----------------+
 //
 // At the first valid estimate and at every touchdown (a new step index from
 // the estimator) it latches the policy's alpha for the new step and re-bases
@@ -14,7 +15,9 @@
 // (and rate), so the output error starts at zero and the gait's end is kept.
 // The outputs show the decision of the present tick (direct feedthrough from
 // the inputs), so the tracker switches to the new step's alpha at the same
-// tick the estimator reports the touchdown.
+// tick the estimator reports the touchdown. With the policy's status
+// connected, the status says whether the step's gait came from clamped
+// features or the fallback policy (read only at a step's start, as alpha).
 // Operator stop, an invalid estimate (NaN, stale data) or a fall switch to
 // the safe mode (joint damping); a fall latches.
 // Fall: |torso pitch| or |roll| above max_tilt, or the hip lower than
@@ -25,6 +28,7 @@
 #include "systems/controllers/tracker_command.h"
 #include "systems/estimators/control_state.h"
 #include "systems/framework/leaf_system.h"
+#include "systems/policy/policy_status.h"
 
 namespace marlo::systems {
 
@@ -33,6 +37,9 @@ struct SupervisorStatus {
   bool fell = false;
   std::string reason;  // why not walking
   long step_index = -1;
+  // Of the policy's decision for step_index (policy_status, when connected).
+  bool policy_clamped = false;
+  bool policy_fallback = false;
 };
 
 struct GaitSupervisorConfig {

@@ -44,15 +44,9 @@
 #include "systems/estimators/control_state.h"
 #include "systems/estimators/terrain_estimator.h"
 #include "systems/framework/leaf_system.h"
+#include "systems/policy/policy_status.h"
 
 namespace marlo::systems {
-
-struct PolicyStatus {
-  Eigen::VectorXd features;      // as fed to the regressor that chose (after clamping)
-  bool clamped = false;          // some feature was outside the primary's trained range
-  std::string clamped_features;  // their names
-  bool fallback = false;         // so the fallback regressor chose alpha
-};
 
 struct GaitPolicyConfig {
   double speed_regulation_gain = 1.0;

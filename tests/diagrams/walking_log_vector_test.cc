@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "diagrams/walking_simulation.h"
+#include "systems/controllers/gait_supervisor.h"
 #include "systems/estimators/control_state.h"
-#include "systems/policy/gait_policy.h"
 
 namespace marlo::diagrams {
 namespace {
@@ -29,14 +29,14 @@ TEST(WalkingLogVectorTest, LogsWhetherThePolicyClampedOrFellBack) {
   ASSERT_LT(fallback, static_cast<int>(WalkingLogColumns().size()));
   EXPECT_TRUE(std::isnan(row.get_output_port(0).Eval(*context)[clamped]));
   EXPECT_TRUE(std::isnan(row.get_output_port(0).Eval(*context)[fallback]));
-  systems::PolicyStatus status;
-  status.clamped = true;
-  status.fallback = true;
-  row.GetInputPort("policy_status").FixValue(context.get(), status);
+  systems::SupervisorStatus status;
+  status.policy_clamped = true;
+  status.policy_fallback = true;
+  row.GetInputPort("supervisor_status").FixValue(context.get(), status);
   EXPECT_EQ(row.get_output_port(0).Eval(*context)[clamped], 1.0);
   EXPECT_EQ(row.get_output_port(0).Eval(*context)[fallback], 1.0);
-  status.fallback = false;
-  row.GetInputPort("policy_status").FixValue(context.get(), status);
+  status.policy_fallback = false;
+  row.GetInputPort("supervisor_status").FixValue(context.get(), status);
   EXPECT_EQ(row.get_output_port(0).Eval(*context)[fallback], 0.0);
 }
 

@@ -68,6 +68,33 @@ TEST(GaitSupervisorTest, LatchesAlphaPerStepAndSwitchesAtTheTouchdownTick) {
   EXPECT_NE(second.alpha, first.alpha);
 }
 
+// The policy's status is read with its alpha, at a step's start, and kept
+// for the step: what chose the gait the robot is walking.
+TEST(GaitSupervisorTest, LatchesThePolicyStatusWithTheStepsAlpha) {
+  Harness h;
+  ControlState s = Standing();
+  h.Tick(s);
+  EXPECT_FALSE(h.Status().policy_fallback);  // not connected: nothing to report
+  PolicyStatus policy;
+  policy.clamped = true;
+  policy.fallback = true;
+  h.supervisor.GetInputPort("policy_status").FixValue(&h.simulator.get_mutable_context(), policy);
+  h.Tick(s);  // mid-step: the step's decision stands
+  EXPECT_FALSE(h.Status().policy_fallback);
+  s.step_index = 1;
+  h.Tick(s);
+  EXPECT_TRUE(h.Status().policy_clamped);
+  EXPECT_TRUE(h.Status().policy_fallback);
+  policy.fallback = false;
+  h.supervisor.GetInputPort("policy_status").FixValue(&h.simulator.get_mutable_context(), policy);
+  h.Tick(s);
+  EXPECT_TRUE(h.Status().policy_fallback);  // until the next step
+  s.step_index = 2;
+  h.Tick(s);
+  EXPECT_FALSE(h.Status().policy_fallback);
+  EXPECT_TRUE(h.Status().policy_clamped);
+}
+
 TEST(GaitSupervisorTest, FallsStopAndFaultsGoToTheSafeMode) {
   Harness h;
   ControlState s = Standing();
