@@ -99,6 +99,9 @@ TEST(SpeedProfileAcceptance, TracksZeroOneMinusHalfZero) {
   ExpectSteadySpeed(s);
 }
 
+// Test names of the scenario-parametrized suites: the scenario's name.
+std::string ScenarioName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
 class PushAcceptance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
@@ -125,24 +128,32 @@ TEST_P(PushAcceptance, SurvivesTwoHundredNewtonsForAThirdOfASecond) {
 INSTANTIATE_TEST_SUITE_P(WalkingAtHalfAMetrePerSecond, PushAcceptance,
                          ::testing::Values("planar_push_forward", "planar_push_backward",
                                            "3d_push_backward"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return info.param;
-                         });
+                         ScenarioName);
 
 class SlopeAcceptance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SlopeAcceptance, WalksOntoTheSlope) {
-  const RunSummary s = RunAcceptance("planar_slope_" + GetParam()).summary;
+  const RunSummary s = RunAcceptance(GetParam()).summary;
   EXPECT_GT(s.distance_m, 4.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance, ::testing::Values("down10", "up10"));
+// The 3D plant walks the uphill; its 10 deg downhill still ends in a fall.
+INSTANTIATE_TEST_SUITE_P(TenDegrees, SlopeAcceptance,
+                         ::testing::Values("planar_slope_down10", "planar_slope_up10",
+                                           "3d_slope_up10"),
+                         ScenarioName);
 
 // Seeded random blocks, steps of up to 3 cm, a new block every 0.5 m.
-TEST(RandomTerrainAcceptance, WalksTwentySecondsOverRandomBlocks) {
-  const RunSummary s = RunAcceptance("planar_random_terrain").summary;
+class RandomTerrainAcceptance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RandomTerrainAcceptance, WalksTwentySecondsOverRandomBlocks) {
+  const RunSummary s = RunAcceptance(GetParam()).summary;
   EXPECT_GT(s.distance_m, 8.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(StepsOfUpToThreeCentimetres, RandomTerrainAcceptance,
+                         ::testing::Values("planar_random_terrain", "3d_random_terrain"),
+                         ScenarioName);
 
 // Several wavelengths of the Wave Field: crests and troughs a metre apart.
 TEST(WaveFieldAcceptance, WalksTwentySecondsOverTheWaves) {
@@ -156,17 +167,6 @@ TEST(Walk3DAcceptance, WalksTwentySecondsOnFlatGround) {
   const RunSummary s = RunAcceptance("3d_walk_0.5").summary;
   EXPECT_GT(s.steps, static_cast<int>(s.duration_s / 0.7));
   EXPECT_GT(s.distance_m, 5.0);
-}
-
-// As the planar slope scenarios ask; the 10 deg downhill still ends in a fall.
-TEST(Walk3DAcceptance, WalksOntoATenDegreeUphillSlope) {
-  const RunSummary s = RunAcceptance("3d_slope_up10").summary;
-  EXPECT_GT(s.distance_m, 4.0);
-}
-
-TEST(Walk3DAcceptance, WalksTwentySecondsOverRandomBlocks) {
-  const RunSummary s = RunAcceptance("3d_random_terrain").summary;
-  EXPECT_GT(s.distance_m, 8.0);
 }
 
 }  // namespace
