@@ -27,8 +27,9 @@ void BM_Predict(benchmark::State& state, const std::string& name) {
 }
 
 const int registered = [] {
-  for (const char* name : {"speed_li", "speed_svr", "speed_nn", "terrain_bili", "terrain_svr",
-                           "terrain_nn", "transition_nn", "transition_svr", "unified_nn"}) {
+  for (const char* name :
+       {"speed_li", "speed_li_dense", "speed_svr", "speed_nn", "terrain_bili", "terrain_bili_dense",
+        "terrain_svr", "terrain_nn", "transition_nn", "transition_svr", "unified_nn"}) {
     benchmark::RegisterBenchmark(("Predict/" + std::string(name)).c_str(),
                                  [name](benchmark::State& s) { BM_Predict(s, name); });
   }
