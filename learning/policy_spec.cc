@@ -70,6 +70,19 @@ void ReadMlp(const gait::YamlSpecReader& r, const YAML::Node& n, MlpOptions& o) 
   if (n["folds"]) o.folds = r.Integer(n["folds"], "mlp.folds", 2, 100);
 }
 
+// `section.libraries`, each resolved against the spec's folder unless absolute.
+std::vector<std::filesystem::path> Libraries(const gait::YamlSpecReader& r,
+                                             const YAML::Node& section, const std::string& name,
+                                             const std::filesystem::path& file) {
+  const std::string key = name + ".libraries";
+  std::vector<std::filesystem::path> out;
+  for (const std::string& library : Texts(r, r.Required(section, "libraries", key), key)) {
+    const std::filesystem::path p(library);
+    out.push_back(p.is_absolute() ? p : file.parent_path() / p);
+  }
+  return out;
+}
+
 }  // namespace
 
 PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
@@ -111,11 +124,7 @@ PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
   }
   const YAML::Node training = r.Required(root, "training", "training");
   r.OnlyKeys(training, "training", {"libraries", "kinds", "terrain_height", "speed_range"});
-  for (const std::string& library :
-       Texts(r, r.Required(training, "libraries", "training.libraries"), "training.libraries")) {
-    std::filesystem::path p(library);
-    spec.libraries.push_back(p.is_absolute() ? p : file.parent_path() / p);
-  }
+  spec.libraries = Libraries(r, training, "training", file);
   if (training["kinds"]) {
     spec.filter.kinds.clear();
     const auto kinds = Texts(r, training["kinds"], "training.kinds");
@@ -141,11 +150,7 @@ PolicySpec LoadPolicySpec(const std::filesystem::path& file) {
   if (root["testing"]) {
     const YAML::Node testing = root["testing"];
     r.OnlyKeys(testing, "testing", {"libraries"});
-    for (const std::string& library :
-         Texts(r, r.Required(testing, "libraries", "testing.libraries"), "testing.libraries")) {
-      std::filesystem::path p(library);
-      spec.testing_libraries.push_back(p.is_absolute() ? p : file.parent_path() / p);
-    }
+    spec.testing_libraries = Libraries(r, testing, "testing", file);
   }
   if (root["svr"]) ReadSvr(r, root["svr"], spec.svr);
   if (root["mlp"]) ReadMlp(r, root["mlp"], spec.mlp);
