@@ -379,8 +379,13 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   std::vector<Recovery> recoveries;
   // (policy, fallback policy or "")
   const std::vector<std::pair<std::string, std::string>> push_policies = {
-      {"speed_li", ""},      {"speed_nn", ""},   {"terrain_bili", ""},
-      {"transition_nn", ""}, {"unified_nn", ""}, {"transition_nn", "speed_li"}};
+      {"speed_li", ""},
+      {"speed_nn", ""},
+      {"terrain_bili", ""},
+      {"transition_nn", ""},
+      {"unified_nn", ""},
+      {"transition_nn", "speed_li"},
+      {"unified_nn", "terrain_bili"}};
   for (const auto& [name, fallback] : push_policies) {
     if (policy(name).empty() || (!fallback.empty() && policy(fallback).empty())) continue;
     const std::string run = name + (fallback.empty() ? "" : "+" + fallback);
