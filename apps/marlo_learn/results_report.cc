@@ -494,7 +494,17 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "|\n"
      << "|---|---|---|---|---|---|\n";
   constexpr double kRad = 180.0 / 3.14159265358979323846;
+  // A perturbed start's step speeds and fall, each (policy, start) simulated
+  // once: the table of every start repeats the three largest.
+  struct StartRun {
+    std::vector<double> speeds;
+    bool fell = false;
+    double fall_time_s = 0;
+  };
+  std::map<std::string, StartRun> start_runs;
   auto simulate_start = [&](const std::string& name, const PerturbedStart& start) {
+    const std::string key = name + " " + start.id;
+    if (const auto it = start_runs.find(key); it != start_runs.end()) return it->second;
     std::ostringstream yaml;
     yaml << "description: " << start.id << " with " << name
          << "\nplant: planar\nduration: " << recovery_run
@@ -508,8 +518,9 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     std::string dir = start.id;
     std::replace_if(
         dir.begin(), dir.end(), [](char c) { return !std::isalnum(c); }, '_');
-    return Simulate(name + " " + start.id, yaml.str(), models,
-                    work / ("perturbed_" + name + "_" + dir));
+    const Run run = Simulate(key, yaml.str(), models, work / ("perturbed_" + name + "_" + dir));
+    const auto& summary = run.result.summary;
+    return start_runs[key] = {StepSpeeds(run), summary.fell, summary.fall_time_s};
   };
   for (const PerturbedStart& start : starts) {
     std::string optimal;
@@ -519,13 +530,12 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     for (const auto& name : {std::string("speed_li"), std::string("transition_nn"),
                              std::string("transition_svr"), std::string("unified_nn")}) {
       if (policy(name).empty()) continue;
-      const Run run = simulate_start(name, start);
-      const std::vector<double> speeds = StepSpeeds(run);
+      const StartRun s = simulate_start(name, start);
+      const std::vector<double>& speeds = s.speeds;
       std::string shown;
       for (std::size_t k = 0; k < std::min<std::size_t>(8, speeds.size()); ++k) {
         shown += Fixed(speeds[k], 2) + " ";
       }
-      const auto& s = run.result.summary;
       md << "| " << start.id << " | " << name << " | "
          << (s.fell ? "yes (" + Fixed(s.fall_time_s, 1) + " s)" : "no") << " | "
          << StepsToConverge(speeds, start.to, kWideBand, s.fell) << " | "
@@ -547,9 +557,9 @@ int WriteResultsReport(const ResultsReportOptions& options) {
       int fell = 0, wide = 0, narrow = 0, most = 0;
       std::string late;
       for (const PerturbedStart& start : every) {
-        const Run run = simulate_start(name, start);
-        const std::vector<double> speeds = StepSpeeds(run);
-        const bool f = run.result.summary.fell;
+        const StartRun run = simulate_start(name, start);
+        const std::vector<double>& speeds = run.speeds;
+        const bool f = run.fell;
         const int w = StepsToConverge(speeds, start.to, kWideBand, f);
         const int n = StepsToConverge(speeds, start.to, kConvergedBand, f);
         fell += f;
