@@ -275,18 +275,26 @@ plants::IntegratorKind ReadIntegrator(const Reader& reader, const YAML::Node& no
       {"runge_kutta3", plants::IntegratorKind::kRungeKutta3},
       {"runge_kutta_merson", plants::IntegratorKind::kRungeKuttaMerson},
       {"cpodes", plants::IntegratorKind::kCPodes},
-      {"explicit_euler", plants::IntegratorKind::kExplicitEuler}};
+      {"explicit_euler", plants::IntegratorKind::kExplicitEuler},
+      {"runge_kutta4", plants::IntegratorKind::kRungeKutta4}};
   const std::string name = reader.String(node, path);
   const auto found = kKinds.find(name);
   if (found == kKinds.end()) {
-    reader.Fail(
-        path, node,
-        "expected semi_explicit_euler2, semi_explicit_euler, runge_kutta3, runge_kutta_merson, "
-        "cpodes or "
-        "explicit_euler, found \"" +
-            name + "\"");
+    reader.Fail(path, node,
+                "expected semi_explicit_euler2, semi_explicit_euler, runge_kutta3, "
+                "runge_kutta_merson, cpodes, explicit_euler or runge_kutta4, found \"" +
+                    name + "\"");
   }
   return found->second;
+}
+
+plants::PlantEngine ReadEngine(const Reader& reader, const YAML::Node& node,
+                               const std::string& path) {
+  const std::string name = reader.String(node, path);
+  if (name == "simbody") return plants::PlantEngine::kSimbody;
+  if (name == "joint_space") return plants::PlantEngine::kJointSpace;
+  reader.Fail(path, node, "expected simbody or joint_space, found \"" + name + "\"");
+  return plants::PlantEngine::kSimbody;
 }
 
 void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* scenario) {
@@ -334,7 +342,7 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   reader.RequireMap(map, path);
   reader.CheckKeys(map, path,
                    {"period", "friction", "stiffness", "dissipation", "transition_velocity",
-                    "spin_friction", "integrator", "accuracy"});
+                    "spin_friction", "integrator", "accuracy", "engine"});
   const auto at = [&](const char* key) { return path + "." + key; };
   // The ranges are MarloPlantOptions::Validate's, so the message can name the key.
   if (map["period"]) options->period = reader.Range(map["period"], at("period"), 1e-4, 2e-3, "s");
@@ -362,6 +370,7 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   }
   if (map["integrator"])
     options->integrator = ReadIntegrator(reader, map["integrator"], at("integrator"));
+  if (map["engine"]) options->engine = ReadEngine(reader, map["engine"], at("engine"));
   if (map["accuracy"])
     options->accuracy = reader.Range(map["accuracy"], at("accuracy"), 0, 0.1, "", true);
 }

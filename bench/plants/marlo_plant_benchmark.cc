@@ -52,7 +52,7 @@ double ThreadSeconds() {
 
 enum Scenario { kStand = 0, kPush = 1 };
 
-// Args: scenario, planar, integrator, contact model, rotors, loop model.
+// Args: scenario, planar, integrator, contact model, rotors, loop model, engine.
 void BM_Plant(benchmark::State& state) {
   const auto scenario = static_cast<Scenario>(state.range(0));
   MarloPlantOptions o;
@@ -61,6 +61,7 @@ void BM_Plant(benchmark::State& state) {
   o.contact.model = static_cast<ContactModel>(state.range(3));
   o.rotor_inertia = state.range(4) != 0;
   o.loops = static_cast<LoopClosureModel>(state.range(5));
+  o.engine = static_cast<PlantEngine>(state.range(6));
   o.torso_orientation_fixture = scenario == kStand;
   MarloMultibody robot(Marlo(), Terrain::Flat(), o);
   const MarloPose pose = robot.StandingPose(0.9, 0, 0, 0.002);
@@ -96,26 +97,32 @@ void BM_Plant(benchmark::State& state) {
   state.SetLabel(std::string(scenario == kStand ? "stand" : "push") +
                  (o.planar ? " planar " : " 3D ") + ToString(o.integrator) + " " +
                  ToString(o.contact.model) + (o.rotor_inertia ? "" : " no-rotors") +
-                 (o.loops == LoopClosureModel::kPointInPlane ? " point-in-plane" : ""));
+                 (o.loops == LoopClosureModel::kPointInPlane ? " point-in-plane" : "") + " " +
+                 ToString(o.engine));
 }
 
 void Args(benchmark::internal::Benchmark* b) {
   for (int scenario : {kStand, kPush})
     for (int planar : {0, 1})
       for (int integ : {0, 1, 2, 3, 4, 5})
-        for (int contact : {0, 1}) b->Args({scenario, planar, integ, contact, 1, 2});
+        for (int contact : {0, 1}) b->Args({scenario, planar, integ, contact, 1, 2, 0});
   // Rotor bodies' share of the cost, and point-in-plane loop closures.
   for (int planar : {0, 1}) {
-    b->Args({kStand, planar, 0, 0, 0, 2});
-    b->Args({kStand, planar, 0, 0, 1, 0});
+    b->Args({kStand, planar, 0, 0, 0, 2, 0});
+    b->Args({kStand, planar, 0, 0, 1, 0, 0});
   }
+  // The joint-space engine (its fixed-step semi-explicit Euler, penalty contact).
+  for (int scenario : {kStand, kPush})
+    for (int planar : {0, 1}) b->Args({scenario, planar, 5, 0, 1, 2, 1});
 }
 BENCHMARK(BM_Plant)->Apply(Args)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Largest loop-closure error over 10 s of motion under sinusoidal torques.
+// Args: planar, engine.
 void BM_Loop10s(benchmark::State& state) {
   MarloPlantOptions o;
   o.planar = state.range(0) != 0;
+  o.engine = static_cast<PlantEngine>(state.range(1));
   MarloMultibody robot(Marlo(), Terrain::Flat(), o);
   double worst = 0;
   for (auto _ : state) {
@@ -130,9 +137,15 @@ void BM_Loop10s(benchmark::State& state) {
     }
   }
   state.counters["max_loop_error_m"] = worst;
-  state.SetLabel(o.planar ? "planar" : "3D");
+  state.SetLabel(std::string(o.planar ? "planar " : "3D ") + ToString(o.engine));
 }
-BENCHMARK(BM_Loop10s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Loop10s)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace marlo::plants

@@ -6,6 +6,8 @@ marlo_add_library(marlo_plants_model
     urdf_loader.cc
     forward_kinematics.cc
     marlo_kinematics.cc
+    parallelogram_loop.cc
+    multibody_options.cc
   PUBLIC_DEPS
     Eigen3::Eigen
   PRIVATE_DEPS

@@ -24,7 +24,9 @@ set(marlo_plants_simbody_public_deps marlo_plants_model marlo_terrain)
 set(marlo_plants_simbody_sources
   $<TARGET_OBJECTS:marlo_plants_simbody_engine>
   marlo_plant_options.cc
-  marlo_multibody_terrain.cc)
+  marlo_multibody_terrain.cc
+  foot_contact_law.cc
+  marlo_joint_space_engine.cc)
 # The MarloPlant block needs the systems framework.
 if(TARGET marlo_systems)
   list(APPEND marlo_plants_simbody_public_deps marlo_systems)
@@ -34,4 +36,4 @@ marlo_add_library(marlo_plants_simbody
   SOURCES
     ${marlo_plants_simbody_sources}
   PUBLIC_DEPS ${marlo_plants_simbody_public_deps}
-  PRIVATE_DEPS marlo_simbody)
+  PRIVATE_DEPS marlo_simbody marlo_plants_tree)

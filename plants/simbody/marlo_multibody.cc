@@ -2,14 +2,17 @@
 
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "plants/model/marlo_kinematics.h"
+#include "plants/simbody/internal/marlo_joint_space_engine.h"
 #include "plants/simbody/internal/simbody_model.h"
 #include "plants/simbody/internal/terrain_contact.h"
 
 namespace marlo::plants {
 
+using simbody_internal::MarloJointSpaceEngine;
 using simbody_internal::SimbodyModel;
 using simbody_internal::TerrainContactForce;
 using simbody_internal::TerrainSurface;
@@ -66,6 +69,8 @@ std::unique_ptr<SimTK::Integrator> MakeIntegrator(const MarloPlantOptions& o,
       integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(
           system, o.max_step > 0 ? o.max_step : o.period);
       break;
+    case IntegratorKind::kRungeKutta4:  // rejected by Validate for this engine
+      throw std::logic_error("MarloMultibody: RungeKutta4 is the joint-space engine's");
   }
   const double max_step = o.max_step > 0 ? o.max_step : o.period;
   integ->setAccuracy(o.accuracy);
@@ -88,7 +93,8 @@ void RequireFinite(double value, const std::string& what) {
 }  // namespace
 
 struct MarloPlantState::Impl {
-  SimTK::State state;
+  SimTK::State state;                                       // the Simbody engine's
+  std::optional<MarloJointSpaceEngine::State> joint_space;  // or the joint-space engine's
   std::uint64_t revision = 0;
   std::uint64_t sequence = 0;
   std::array<double, kNumMotors> applied_torque{};
@@ -105,7 +111,10 @@ MarloPlantState& MarloPlantState::operator=(const MarloPlantState& other) {
 MarloPlantState::MarloPlantState(MarloPlantState&&) noexcept = default;
 MarloPlantState& MarloPlantState::operator=(MarloPlantState&&) noexcept = default;
 bool MarloPlantState::empty() const { return impl_ == nullptr; }
-double MarloPlantState::time() const { return impl_ ? impl_->state.getTime() : 0.0; }
+double MarloPlantState::time() const {
+  if (!impl_) return 0.0;
+  return impl_->joint_space ? impl_->joint_space->time : impl_->state.getTime();
+}
 std::uint64_t MarloPlantState::revision() const { return impl_ ? impl_->revision : 0; }
 
 struct MarloMultibody::Impl {
@@ -114,6 +123,9 @@ struct MarloMultibody::Impl {
   std::shared_ptr<const Terrain> terrain;
   std::shared_ptr<const TerrainSurface> surface;
   MarloLegGeometry geometry;
+  // Exactly one engine: the joint-space one, or Simbody's model and integrator.
+  std::unique_ptr<MarloJointSpaceEngine> joint_space;
+  double foot_radius = 0;
   std::unique_ptr<SimbodyModel> model;
   const TerrainContactForce* contact = nullptr;  // owned by the Force::Custom
   // Simbody subsystem handles adopt their subsystem on construction, so they
@@ -152,6 +164,17 @@ struct MarloMultibody::Impl {
 void MarloMultibody::Impl::Build() {
   options.Validate();
   geometry = MarloLegGeometryFrom(robot);  // throws if the description is not MARLO's shape
+  foot_radius = robot.contact(MarloLeg(Side::kRight).foot_contact).radius;
+  if (options.engine == PlantEngine::kJointSpace) {
+    joint_space = std::make_unique<MarloJointSpaceEngine>(robot, options, surface);
+    for (int m = 0; m < kNumMotors; ++m) {
+      const Actuator& a = robot.actuator(slots[m].actuator);
+      gear[m] = a.gear_ratio;
+      torque_limit[m] = a.motor_torque_limit;
+      motor_mobile[m] = !(options.planar && m % 3 == 2);  // planar: hips welded
+    }
+    return;
+  }
 
   MultibodyOptions mb;
   mb.root = options.planar ? RootMobility::kSagittalPlanar : RootMobility::kFloating;
@@ -280,9 +303,9 @@ std::array<simbody_internal::FootContactState, 2> MarloMultibody::Impl::FootCont
     const SimTK::Vec3 n = ToVec3(surface->plane->normal);
     if (SimTK::dot(force, n) < 0) force = -force;  // the terrain pushes the foot out
     out[best].touching = true;
-    out[best].point = cf.getContactPoint();
-    out[best].normal = n;
-    out[best].force_on_foot += force;
+    out[best].point = ToEigen(cf.getContactPoint());
+    out[best].normal = ToEigen(n);
+    out[best].force_on_foot += ToEigen(force);
     out[best].penetration = model->contacts[foot_contact[best]].radius - best_distance;
   }
   return out;
@@ -315,7 +338,7 @@ MarloPose MarloMultibody::StandingPose(double leg_length, double x, double y,
     pose.motor_angle[3 * leg + 0] = angles.motor_a;
     pose.motor_angle[3 * leg + 1] = angles.motor_b;
   }
-  const double radius = impl_->model->contacts[impl_->foot_contact[0]].radius;
+  const double radius = impl_->foot_radius;
   double ground = -1e300;
   for (int leg = 0; leg < 2; ++leg) {
     const double lateral =
@@ -366,6 +389,13 @@ void MarloMultibody::SetPose(const MarloPose& pose, double time) {
     require_zero(pose.motor_rate[systems::kLeftHip], "motor_rate[left_hip]");
   }
 
+  if (d.joint_space) {
+    d.joint_space->SetPose(pose, time);
+    d.applied_torque.fill(0.0);
+    d.revision = NewRevision();
+    d.sequence = 0;
+    return;
+  }
   SimbodyModel& m = *d.model;
   SimTK::State s = d.integrator->getState();
   s.setTime(time);
@@ -437,6 +467,22 @@ void MarloMultibody::Advance(double dt, const std::array<double, kNumMotors>& mo
                                   "] must be finite, found " + std::to_string(push_force[i]));
   }
 
+  if (d.joint_space) {
+    std::array<double, kNumMotors> joint_torque{};
+    for (int k = 0; k < kNumMotors; ++k) {
+      const double limit = d.torque_limit[k];
+      const double tau = limit > 0 ? std::clamp(motor_torque[k], -limit, limit) : motor_torque[k];
+      d.applied_torque[k] = d.motor_mobile[k] ? tau : 0.0;
+      joint_torque[k] = d.applied_torque[k] * d.gear[k];
+    }
+    const long steps_before = d.joint_space->steps();
+    d.joint_space->Advance(dt, joint_torque, push_force);
+    d.stats.advances += 1;
+    d.stats.integrator_steps += d.joint_space->steps() - steps_before;
+    d.revision = NewRevision();
+    d.sequence += 1;
+    return;
+  }
   SimbodyModel& m = *d.model;
   SimTK::State& s = d.integrator->updAdvancedState();
   m.system.realize(s, SimTK::Stage::Velocity);
@@ -472,7 +518,9 @@ void MarloMultibody::Advance(double dt, const std::array<double, kNumMotors>& mo
   d.sequence += 1;
 }
 
-double MarloMultibody::time() const { return impl_->state().getTime(); }
+double MarloMultibody::time() const {
+  return impl_->joint_space ? impl_->joint_space->state().time : impl_->state().getTime();
+}
 
 std::array<double, kNumMotors> MarloMultibody::AppliedMotorTorque() const {
   return impl_->applied_torque;
@@ -480,6 +528,11 @@ std::array<double, kNumMotors> MarloMultibody::AppliedMotorTorque() const {
 
 systems::MarloSensorMessage MarloMultibody::Sensors() const {
   const Impl& d = *impl_;
+  if (d.joint_space) {
+    systems::MarloSensorMessage msg = d.joint_space->Sensors();
+    msg.sequence = d.sequence;
+    return msg;
+  }
   const SimTK::State& s = d.state();
   const SimbodyModel& m = *d.model;
   m.system.realize(s, SimTK::Stage::Acceleration);
@@ -511,13 +564,14 @@ systems::MarloSensorMessage MarloMultibody::Sensors() const {
     const SimTK::Vec3 foot =
         m.matter.getMobilizedBody(fc.body).findStationLocationInGround(s, fc.station);
     const SimTK::Vec3 axis = (hinge - foot).normalize();
-    msg.leg_force[leg] = SimTK::dot(contacts[leg].force_on_foot, axis);
+    msg.leg_force[leg] = contacts[leg].force_on_foot.dot(ToEigen(axis));
   }
   return msg;
 }
 
 MarloGroundTruth MarloMultibody::GroundTruth() const {
   const Impl& d = *impl_;
+  if (d.joint_space) return d.joint_space->GroundTruth();
   const SimTK::State& s = d.state();
   const SimbodyModel& m = *d.model;
   m.system.realize(s, SimTK::Stage::Acceleration);
@@ -546,8 +600,8 @@ MarloGroundTruth MarloMultibody::GroundTruth() const {
     g.hip_hinge_position[leg] =
         ToEigen(m.matter.getMobilizedBody(shin.body).getBodyTransform(s) * shin.X_BL.p());
     g.foot_velocity[leg] = ToEigen(body.findStationVelocityInGround(s, fc.station));
-    g.foot_contact_force[leg] = ToEigen(contacts[leg].force_on_foot);
-    g.foot_contact_torque[leg] = ToEigen(contacts[leg].torque_on_foot);
+    g.foot_contact_force[leg] = contacts[leg].force_on_foot;
+    g.foot_contact_torque[leg] = contacts[leg].torque_on_foot;
     g.foot_in_contact[leg] = contacts[leg].touching;
     g.foot_penetration[leg] = contacts[leg].penetration;
   }
@@ -562,7 +616,10 @@ MarloGroundTruth MarloMultibody::GroundTruth() const {
 MarloPlantState MarloMultibody::GetState() const {
   MarloPlantState out;
   out.impl_ = std::make_unique<MarloPlantState::Impl>();
-  out.impl_->state = impl_->state();
+  if (impl_->joint_space)
+    out.impl_->joint_space = impl_->joint_space->state();
+  else
+    out.impl_->state = impl_->state();
   out.impl_->revision = impl_->revision;
   out.impl_->sequence = impl_->sequence;
   out.impl_->applied_torque = impl_->applied_torque;
@@ -575,6 +632,23 @@ void MarloMultibody::SetState(const MarloPlantState& state) {
         "MarloMultibody::SetState: the state is empty (default-made); "
         "take one from GetState()");
   Impl& d = *impl_;
+  if (d.joint_space) {
+    const auto& js = state.impl_->joint_space;
+    if (!js || js->q.size() != d.joint_space->state().q.size())
+      throw std::invalid_argument(
+          "MarloMultibody::SetState: the state comes from a plant with other options (another "
+          "engine or another root)");
+    d.joint_space->set_state(*js);
+    d.revision = state.impl_->revision;
+    d.sequence = state.impl_->sequence;
+    d.applied_torque = state.impl_->applied_torque;
+    d.stats.state_loads += 1;
+    return;
+  }
+  if (state.impl_->joint_space)
+    throw std::invalid_argument(
+        "MarloMultibody::SetState: the state comes from the joint-space engine, this plant is "
+        "Simbody's");
   if (state.impl_->state.getNY() != d.state().getNY())
     throw std::invalid_argument(
         "MarloMultibody::SetState: the state has " + std::to_string(state.impl_->state.getNY()) +
@@ -593,6 +667,10 @@ bool MarloMultibody::HoldsState(const MarloPlantState& state) const {
 
 MarloPlantStatistics MarloMultibody::statistics() const {
   MarloPlantStatistics s = impl_->stats;
+  if (impl_->joint_space) {
+    s.realizations = impl_->joint_space->evaluations();
+    return s;
+  }
   s.realizations = impl_->integrator->getNumRealizations();
   s.projections = impl_->integrator->getNumProjections();
   return s;

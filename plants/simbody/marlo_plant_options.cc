@@ -41,6 +41,10 @@ void MarloPlantOptions::Validate() const {
           "contact.tangential_stiffness", "a finite value > 0 N/m", contact.tangential_stiffness);
   Require(Finite(contact.tangential_damping) && contact.tangential_damping >= 0,
           "contact.tangential_damping", "a finite value >= 0 N s/m", contact.tangential_damping);
+  if (engine == PlantEngine::kSimbody && integrator == IntegratorKind::kRungeKutta4)
+    throw std::invalid_argument(
+        "MarloPlantOptions.integrator: RungeKutta4 is the joint-space engine's "
+        "(engine = kJointSpace); Simbody's error-controlled integrators are the others");
   Require(Finite(contact.spin_transition_rate) && contact.spin_transition_rate > 0,
           "contact.spin_transition_rate", "a finite value > 0 rad/s", contact.spin_transition_rate);
 }
@@ -59,6 +63,8 @@ std::string ToString(IntegratorKind kind) {
       return "ExplicitEuler";
     case IntegratorKind::kSemiExplicitEuler:
       return "SemiExplicitEuler";
+    case IntegratorKind::kRungeKutta4:
+      return "RungeKutta4";
   }
   return "unknown";
 }
@@ -69,6 +75,16 @@ std::string ToString(ContactModel model) {
       return "penalty_terrain";
     case ContactModel::kSimbodyHalfSpace:
       return "simbody_half_space";
+  }
+  return "unknown";
+}
+
+std::string ToString(PlantEngine engine) {
+  switch (engine) {
+    case PlantEngine::kSimbody:
+      return "simbody";
+    case PlantEngine::kJointSpace:
+      return "joint_space";
   }
   return "unknown";
 }

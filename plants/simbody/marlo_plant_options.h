@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "plants/simbody/multibody_options.h"
+#include "plants/model/multibody_options.h"
 
 namespace marlo::plants {
 
@@ -52,10 +52,26 @@ enum class IntegratorKind {
   kCPodes,             // BDF with Newton iterations (implicit)
   kExplicitEuler,      // fixed step = max_step (for measurements only)
   kSemiExplicitEuler,  // fixed step = max_step, first order, symplectic (default)
+  kRungeKutta4,        // fixed step = max_step, classical 4th order (joint-space engine only)
+};
+
+// Which dynamics code computes the plant (docs/plant.md). Both build the same
+// model from the same description and options, share the contact law and
+// agree to rounding (tests/plants/simbody/joint_space_engine_test.cc).
+enum class PlantEngine {
+  // Simbody: the tree plus constraints for the loops and the rotors; every
+  // integrator and both contact models. The reference.
+  kSimbody,
+  // The project's own joint-space dynamics (plants/tree/tree_multibody.h):
+  // loops and rotors eliminated, so no constraints; fixed-step integrators
+  // (kSemiExplicitEuler, kRungeKutta4), the penalty contact and parallelogram
+  // loops only. About 20 times faster than Simbody here (default).
+  kJointSpace,
 };
 
 struct MarloPlantOptions {
-  bool planar = false;   // sagittal plane; roll, yaw, lateral position, hip abduction at 0
+  bool planar = false;  // sagittal plane; roll, yaw, lateral position, hip abduction at 0
+  PlantEngine engine = PlantEngine::kJointSpace;
   double period = 1e-3;  // s, the sampled plant's update period (0.5 or 1 ms)
   IntegratorKind integrator = IntegratorKind::kSemiExplicitEuler;
   double accuracy = 1e-3;              // integrator relative accuracy
@@ -68,8 +84,10 @@ struct MarloPlantOptions {
   // Both exact; the couplers are cheaper (docs/plant.md).
   LoopClosureModel loops = LoopClosureModel::kParallelogramCouplers;
   double gravity = 9.81;
-  // Test fixture: a torque-only constraint that holds the torso orientation
-  // at its initial value (Simbody's ConstantOrientation); applies no force.
+  // Test fixture: holds the torso upright (its axes the world's) by torque
+  // alone, never force: Simbody's ConstantOrientation (pitch held at zero in
+  // the planar plant); the joint-space engine's root then only translates.
+  // A pose's torso orientation is ignored (Simbody projects it away).
   bool torso_orientation_fixture = false;
 
   // Throws std::invalid_argument naming the field, the value and what is
@@ -79,5 +97,6 @@ struct MarloPlantOptions {
 
 std::string ToString(IntegratorKind kind);
 std::string ToString(ContactModel model);
+std::string ToString(PlantEngine engine);
 
 }  // namespace marlo::plants

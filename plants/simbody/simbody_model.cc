@@ -5,26 +5,8 @@
 
 #include "plants/simbody/internal/simbody_model.h"
 
-#include "plants/model/forward_kinematics.h"
+#include "plants/model/parallelogram_loop.h"
 #include "plants/simbody/internal/linear_mobility_constraint.h"
-
-namespace marlo::plants {
-
-void MultibodyOptions::Validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("MultibodyOptions: " + what);
-  };
-  require(std::isfinite(gravity) && gravity >= 0,
-          "gravity must be finite and >= 0 m/s^2, found " + std::to_string(gravity));
-  require(
-      std::isfinite(joint_limit_stiffness) && joint_limit_stiffness > 0,
-      "joint_limit_stiffness must be > 0 N m/rad, found " + std::to_string(joint_limit_stiffness));
-  require(std::isfinite(joint_limit_dissipation) && joint_limit_dissipation >= 0,
-          "joint_limit_dissipation must be >= 0 s/rad, found " +
-              std::to_string(joint_limit_dissipation));
-}
-
-}  // namespace marlo::plants
 
 namespace marlo::plants::simbody_internal {
 namespace {
@@ -115,79 +97,25 @@ SimTK::Mat33 RotorInertia(double J) {
   return I;
 }
 
-// The two hinge joints from `link` up to (not including) `ancestor_link`'s
-// body, child first; empty if the chain is not exactly two mobile hinges.
-std::vector<const Joint*> HingeChain(const RobotDescription& robot, std::string link, int depth) {
-  std::vector<const Joint*> chain;
-  for (int i = 0; i < depth; ++i) {
-    const auto index = robot.parent_joint_index(link);
-    if (!index) return {};
-    const Joint& j = robot.joints[*index];
-    if (j.type != Joint::Type::kRevolute && j.type != Joint::Type::kContinuous) return {};
-    chain.push_back(&j);
-    link = j.parent;
-  }
-  return chain;
-}
-
-// A parallelogram loop as two linear equations on its four hinge angles:
-// link1 hangs on hinge c from link a (hinge a), link2 on hinge d from link b
-// (hinge b), a and b from one parent. Closed as a parallelogram, link1 stays
-// parallel to b and link2 to a: s_a q_a + s_c q_c = s_b q_b and
-// s_b q_b + s_d q_d = s_a q_a, with s the sign of each axis along a's.
+// A parallelogram loop (plants/model/parallelogram_loop.h) as two linear
+// equations on its four hinge angles:
+// s_c q_c + s_a q_a - s_b q_b = 0 and s_d q_d + s_b q_b - s_a q_a = 0.
 void AddParallelogramEquations(const RobotDescription& robot, const LoopClosure& loop,
                                const SimbodyModel& model,
                                std::vector<SimTK::MobilizedBodyIndex>* mobilizers,
                                std::vector<LinearMobilityEquation>* equations) {
-  const std::string where = Where(robot) + ": loop '" + loop.name + "'";
-  const std::vector<const Joint*> chain1 = HingeChain(robot, loop.link1, 2);
-  const std::vector<const Joint*> chain2 = HingeChain(robot, loop.link2, 2);
-  if (chain1.size() != 2 || chain2.size() != 2 || chain1[1]->parent != chain2[1]->parent)
-    throw std::invalid_argument(where +
-                                " is not a parallelogram of four hinges below one link "
-                                "(LoopClosureModel::kParallelogramCouplers); use kPointInPlane");
-  const Joint& c = *chain1[0];
-  const Joint& a = *chain1[1];
-  const Joint& d = *chain2[0];
-  const Joint& b = *chain2[1];
-  // Axis signs, compared in the common parent's frame at the zero pose.
-  const std::vector<Eigen::Isometry3d> zero = LinkPosesInRoot(robot, {});
-  auto axis_in_root = [&](const Joint& j) -> Eigen::Vector3d {
-    return zero[robot.link_index(j.parent)].linear() * j.origin.linear() * j.axis;
-  };
-  const Eigen::Vector3d ref = axis_in_root(a);
-  double s[4];
-  const Joint* joints[4] = {&a, &b, &c, &d};
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d ax = axis_in_root(*joints[i]);
-    if (ax.cross(ref).norm() > 1e-9)
-      throw std::invalid_argument(where + ": joint '" + joints[i]->name + "' is not parallel to '" +
-                                  a.name + "', so the loop is not a planar parallelogram");
-    s[i] = ax.dot(ref) > 0 ? 1.0 : -1.0;
-  }
-  // Check the claim numerically: with these relations the loop must close.
-  const double trials[3][2] = {{0.3, -0.4}, {-0.7, 0.9}, {1.1, 0.2}};
-  for (const auto& t : trials) {
-    const double qa = t[0], qb = t[1];
-    const double qc = s[2] * (s[1] * qb - s[0] * qa);
-    const double qd = s[3] * (s[0] * qa - s[1] * qb);
-    const JointAngles angles = {{a.name, qa}, {b.name, qb}, {c.name, qc}, {d.name, qd}};
-    const Eigen::Vector3d gap = LoopClosureGap(robot, LinkPosesInRoot(robot, angles), loop);
-    if (gap.norm() > 1e-9)
-      throw std::invalid_argument(where + " does not close as a parallelogram (gap " +
-                                  std::to_string(gap.norm()) +
-                                  " m at a test pose); use LoopClosureModel::kPointInPlane");
-  }
+  const ParallelogramLoop p = FindParallelogramLoop(robot, loop);
   const int base = static_cast<int>(mobilizers->size());
-  for (const Joint* j : joints) {
-    const auto it = model.joints.find(j->name);
+  for (const std::string* name : {&p.joint_a, &p.joint_b, &p.joint_c, &p.joint_d}) {
+    const auto it = model.joints.find(*name);
     if (it == model.joints.end() || it->second.locked)
-      throw std::invalid_argument(where + ": joint '" + j->name + "' is locked");
+      throw std::invalid_argument(Where(robot) + ": loop '" + loop.name + "': joint '" + *name +
+                                  "' is locked");
     mobilizers->push_back(it->second.body);
   }
   // Indices base + 0..3 are a, b, c, d.
-  equations->push_back({{base + 2, base + 0, base + 1}, {s[2], s[0], -s[1]}});
-  equations->push_back({{base + 3, base + 1, base + 0}, {s[3], s[1], -s[0]}});
+  equations->push_back({{base + 2, base + 0, base + 1}, {p.sign_c, p.sign_a, -p.sign_b}});
+  equations->push_back({{base + 3, base + 1, base + 0}, {p.sign_d, p.sign_b, -p.sign_a}});
 }
 
 }  // namespace

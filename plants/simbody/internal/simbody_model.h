@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "plants/model/multibody_options.h"
 #include "plants/model/robot_description.h"
-#include "plants/simbody/multibody_options.h"
 
 namespace marlo::plants::simbody_internal {
 

@@ -24,11 +24,19 @@ const RobotDescription& Marlo() {
   return robot;
 }
 
-MarloPlantOptions Options(bool planar) {
+MarloPlantOptions Options(bool planar, PlantEngine engine = PlantEngine::kSimbody) {
   MarloPlantOptions o;
   o.planar = planar;
+  o.engine = engine;
   return o;
 }
+
+// Each plant test runs on both plants and both engines (docs/plant.md).
+struct PlantCase {
+  bool planar = false;
+  PlantEngine engine = PlantEngine::kSimbody;
+};
+MarloPlantOptions Options(const PlantCase& c) { return Options(c.planar, c.engine); }
 
 // A joint-space PD hold on the motor angles, motor side, as a 1 kHz
 // controller would apply it (Michigan's gains: Kp about 30-80, Kd about 1-2).
@@ -48,14 +56,24 @@ void RunHeld(MarloMultibody* robot, const MarloPose& pose, double duration) {
   for (int i = 0; i < n; ++i) robot->Advance(dt, Hold(robot->Sensors(), pose.motor_angle));
 }
 
-class MarloBothPlantsTest : public ::testing::TestWithParam<bool> {};
-INSTANTIATE_TEST_SUITE_P(PlanarAnd3D, MarloBothPlantsTest, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "Planar" : "ThreeD"; });
+class MarloBothPlantsTest : public ::testing::TestWithParam<PlantCase> {
+ protected:
+  bool planar() const { return GetParam().planar; }
+};
+INSTANTIATE_TEST_SUITE_P(PlanarAnd3D, MarloBothPlantsTest,
+                         ::testing::Values(PlantCase{false, PlantEngine::kSimbody},
+                                           PlantCase{true, PlantEngine::kSimbody},
+                                           PlantCase{false, PlantEngine::kJointSpace},
+                                           PlantCase{true, PlantEngine::kJointSpace}),
+                         [](const auto& info) {
+                           return std::string(info.param.planar ? "Planar" : "ThreeD") +
+                                  (info.param.engine == PlantEngine::kSimbody ? "" : "JointSpace");
+                         });
 
 TEST_P(MarloBothPlantsTest, TotalMassAndCenterOfMassEqualTheUrdfSums) {
   MarloMultibody robot(Marlo(), Terrain::Flat(), Options(GetParam()));
   MarloPose pose = robot.StandingPose(0.85);
-  pose.motor_angle = {-0.3, 0.6, GetParam() ? 0.0 : -0.1, -0.5, 0.2, GetParam() ? 0.0 : 0.05};
+  pose.motor_angle = {-0.3, 0.6, planar() ? 0.0 : -0.1, -0.5, 0.2, planar() ? 0.0 : 0.05};
   pose.torso_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
   robot.SetPose(pose);
   const MarloGroundTruth truth = robot.GroundTruth();
@@ -73,8 +91,8 @@ TEST_P(MarloBothPlantsTest, TotalMassAndCenterOfMassEqualTheUrdfSums) {
 }
 
 TEST_P(MarloBothPlantsTest, LegLengthAndDirectionFollowTheMotorAngles) {
-  const bool planar = GetParam();
-  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(planar));
+  const bool planar = this->planar();
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(GetParam()));
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> leg_dir(-0.5, 0.5), knee(0.6, 2.4), hip(-0.1, 0.1);
   for (int trial = 0; trial < 20; ++trial) {
@@ -125,16 +143,21 @@ TEST_P(MarloBothPlantsTest, EnergyIsConservedInFlight) {
   MarloPlantOptions o = Options(GetParam());
   o.contact_enabled = false;
   o.joint_limits = false;
-  o.integrator = IntegratorKind::kRungeKuttaMerson;
-  o.accuracy = 1e-9;
-  o.constraint_tolerance = 1e-11;
+  if (GetParam().engine == PlantEngine::kSimbody) {
+    o.integrator = IntegratorKind::kRungeKuttaMerson;
+    o.accuracy = 1e-9;
+    o.constraint_tolerance = 1e-11;
+  } else {
+    o.integrator = IntegratorKind::kRungeKutta4;  // fixed steps of 0.1 ms
+    o.max_step = 1e-4;
+  }
   MarloMultibody robot(Marlo(), Terrain::Flat(), o);
   MarloPose pose = robot.StandingPose(0.8);
   pose.torso_linear_velocity = {0.5, 0, 1.0};
-  pose.torso_angular_velocity = {GetParam() ? 0.0 : 0.3, 0.8, GetParam() ? 0.0 : -0.2};
+  pose.torso_angular_velocity = {planar() ? 0.0 : 0.3, 0.8, planar() ? 0.0 : -0.2};
   // Knee rates small enough that no knee straightens (a singular
   // parallelogram) within the 2 s.
-  pose.motor_rate = {0.5, 0.6, GetParam() ? 0.0 : 0.3, -0.4, -0.3, GetParam() ? 0.0 : -0.2};
+  pose.motor_rate = {0.5, 0.6, planar() ? 0.0 : 0.3, -0.4, -0.3, planar() ? 0.0 : -0.2};
   robot.SetPose(pose);
   const MarloGroundTruth start = robot.GroundTruth();
   ASSERT_GT(start.kinetic_energy, 5.0);
@@ -178,9 +201,16 @@ TEST_P(MarloBothPlantsTest, StandsOnItsFeetWithTheTorsoFixture) {
 // the normal with at most (3 pi / 16) mu f_n sqrt(R d); a turning robot feels
 // it against its turn at both feet. Off, or on the planar plant (which cannot
 // turn), there is none.
-TEST(MarloMultibodyTest, SpinFrictionOpposesTheFeetsTurn) {
+class MarloEnginesTest : public ::testing::TestWithParam<PlantEngine> {};
+INSTANTIATE_TEST_SUITE_P(BothEngines, MarloEnginesTest,
+                         ::testing::Values(PlantEngine::kSimbody, PlantEngine::kJointSpace),
+                         [](const auto& info) {
+                           return info.param == PlantEngine::kSimbody ? "Simbody" : "JointSpace";
+                         });
+
+TEST_P(MarloEnginesTest, SpinFrictionOpposesTheFeetsTurn) {
   for (const bool spin : {true, false}) {
-    MarloPlantOptions o = Options(false);
+    MarloPlantOptions o = Options(false, GetParam());
     o.contact.spin_friction = spin;
     MarloMultibody robot(Marlo(), Terrain::Flat(), o);
     MarloPose pose = robot.StandingPose(0.9, 0, 0, 0.002);
@@ -207,7 +237,7 @@ TEST(MarloMultibodyTest, SpinFrictionOpposesTheFeetsTurn) {
       }
     }
   }
-  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true));
+  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true, GetParam()));
   planar.SetPose(planar.StandingPose(0.9, 0, 0, 0.002));
   for (int leg = 0; leg < 2; ++leg) {
     EXPECT_TRUE(planar.GroundTruth().foot_in_contact[leg]);
@@ -215,8 +245,8 @@ TEST(MarloMultibodyTest, SpinFrictionOpposesTheFeetsTurn) {
   }
 }
 
-TEST(MarloPlanarTest, RollYawAndLateralPositionStayExactlyZero) {
-  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(true));
+TEST_P(MarloEnginesTest, PlanarRollYawAndLateralPositionStayExactlyZero) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(true, GetParam()));
   robot.SetPose(robot.StandingPose(0.85, 0, 0, 0.002));
   for (int i = 0; i < 1000; ++i) {
     const double t = robot.time();
@@ -233,11 +263,11 @@ TEST(MarloPlanarTest, RollYawAndLateralPositionStayExactlyZero) {
 
 // A locked robot (torso fixture plus the joint hold) standing on a 10 degree
 // slope: tan(10 deg) = 0.18 of its weight pulls it down the slope.
-double SlideOnSlope(double friction, bool planar) {
+double SlideOnSlope(double friction, const PlantCase& c) {
   SlopeTerrain slope;
   slope.angle_deg = 10;
   slope.whole_plane = true;
-  MarloPlantOptions o = Options(planar);
+  MarloPlantOptions o = Options(c);
   o.torso_orientation_fixture = true;
   o.contact.friction = friction;
   MarloMultibody robot(Marlo(), Terrain::Slope(slope), o);
@@ -261,20 +291,20 @@ TEST_P(MarloBothPlantsTest, HoldsOnASlopeWithFrictionAndSlidesWithout) {
   EXPECT_GT(slid, 0.05) << "moved only " << slid << " m in 1 s with mu = 0.1";
 }
 
-TEST(MarloMultibodyTest, SaturatesMotorTorques) {
-  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false));
+TEST_P(MarloEnginesTest, SaturatesMotorTorques) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false, GetParam()));
   robot.Advance(1e-3, {100, -100, 100, 2, -7, -3.5});
   const Torques applied = robot.AppliedMotorTorque();
   const Torques expected = {5, -5, 3, 2, -5, -3};
   for (int k = 0; k < kNumMotors; ++k) EXPECT_EQ(applied[k], expected[k]) << k;
 
-  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true));
+  MarloMultibody planar(Marlo(), Terrain::Flat(), Options(true, GetParam()));
   planar.Advance(1e-3, {1, 1, 2, 1, 1, 2});
   EXPECT_EQ(planar.AppliedMotorTorque()[systems::kRightHip], 0.0);
 }
 
-TEST(MarloMultibodyTest, StateCopiesReplayExactly) {
-  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false));
+TEST_P(MarloEnginesTest, StateCopiesReplayExactly) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false, GetParam()));
   robot.SetPose(robot.StandingPose(0.85, 0, 0, 0.002));
   auto drive = [&](int n) {
     for (int i = 0; i < n; ++i) {
@@ -294,9 +324,15 @@ TEST(MarloMultibodyTest, StateCopiesReplayExactly) {
   EXPECT_NEAR(robot.time(), 0.1, 1e-12);
   drive(100);
   const MarloGroundTruth second = robot.GroundTruth();
-  // Not bitwise: loading a state restarts the integrator's step-size
-  // history, so the replay agrees to within the integration tolerance.
+  // Simbody's not bitwise: loading a state restarts the integrator's
+  // step-size history, so the replay agrees to within the integration
+  // tolerance. The joint-space engine's state is all there is: bitwise.
   EXPECT_EQ(first.time, second.time);
+  if (GetParam() == PlantEngine::kJointSpace) {
+    EXPECT_EQ(first.pose.torso_position, second.pose.torso_position);
+    EXPECT_EQ(first.pose.motor_angle, second.pose.motor_angle);
+    EXPECT_EQ(first.foot_contact_force[0], second.foot_contact_force[0]);
+  }
   EXPECT_LT((first.pose.torso_position - second.pose.torso_position).norm(), 1e-9);
   for (int k = 0; k < kNumMotors; ++k)
     EXPECT_NEAR(first.pose.motor_angle[k], second.pose.motor_angle[k], 1e-9) << k;
@@ -333,6 +369,7 @@ TEST(MarloMultibodyTest, RejectsBadOptionsAndInputs) {
                       "rad/s"),
             std::string::npos);
   o = {};
+  o.engine = PlantEngine::kSimbody;
   o.contact.model = ContactModel::kSimbodyHalfSpace;
   WaveFieldTerrain wave;
   wave.amplitude_x = 0.05;
@@ -341,7 +378,7 @@ TEST(MarloMultibodyTest, RejectsBadOptionsAndInputs) {
             }).find("kSimbodyHalfSpace needs a single-plane terrain"),
             std::string::npos);
 
-  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false));
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false, PlantEngine::kSimbody));
   EXPECT_NE(MessageOf([&] {
               robot.Advance(1e-3, {0, 0, 0, std::nan(""), 0, 0});
             }).find("motor_torque[3] (left_motor_a) must be finite"),
@@ -359,6 +396,50 @@ TEST(MarloMultibodyTest, RejectsBadOptionsAndInputs) {
   EXPECT_NE(MessageOf([&] {
               planar.SetPose(rolled);
             }).find("(planar): the torso orientation's roll and yaw must be 0"),
+            std::string::npos);
+
+  // What the joint-space engine does not have.
+  o = {};
+  o.engine = PlantEngine::kJointSpace;
+  o.integrator = IntegratorKind::kRungeKuttaMerson;
+  EXPECT_NE(MessageOf([&] { MarloMultibody(Marlo(), Terrain::Flat(), o); })
+                .find("MarloPlantOptions.integrator: the joint-space engine integrates with "
+                      "semi_explicit_euler or runge_kutta4 (fixed steps), found RungeKuttaMerson"),
+            std::string::npos);
+  o.integrator = IntegratorKind::kSemiExplicitEuler;
+  o.contact.model = ContactModel::kSimbodyHalfSpace;
+  EXPECT_NE(MessageOf([&] { MarloMultibody(Marlo(), Terrain::Flat(), o); })
+                .find("MarloPlantOptions.contact.model: the joint-space engine has only the "
+                      "penalty terrain contact, found simbody_half_space"),
+            std::string::npos);
+  o.contact.model = ContactModel::kPenaltyTerrain;
+  o.loops = LoopClosureModel::kPointInPlane;
+  EXPECT_NE(MessageOf([&] { MarloMultibody(Marlo(), Terrain::Flat(), o); })
+                .find("MarloPlantOptions.loops: the joint-space engine closes MARLO's loops as "
+                      "parallelograms only"),
+            std::string::npos);
+  o = {};
+  o.engine = PlantEngine::kSimbody;
+  o.integrator = IntegratorKind::kRungeKutta4;
+  EXPECT_NE(MessageOf([&] {
+              MarloMultibody(Marlo(), Terrain::Flat(), o);
+            }).find("MarloPlantOptions.integrator: RungeKutta4 is the joint-space engine's"),
+            std::string::npos);
+  // A state moves only between plants of the same engine.
+  MarloMultibody joint_space(Marlo(), Terrain::Flat(), Options(false, PlantEngine::kJointSpace));
+  EXPECT_NE(MessageOf([&] { joint_space.SetState(robot.GetState()); })
+                .find("SetState: the state comes from a plant with other options (another "
+                      "engine or another root)"),
+            std::string::npos);
+  EXPECT_NE(MessageOf([&] { robot.SetState(joint_space.GetState()); })
+                .find("SetState: the state comes from the joint-space engine, this plant is "
+                      "Simbody's"),
+            std::string::npos);
+  MarloMultibody joint_space_planar(Marlo(), Terrain::Flat(),
+                                    Options(true, PlantEngine::kJointSpace));
+  EXPECT_NE(MessageOf([&] {
+              joint_space_planar.SetState(joint_space.GetState());
+            }).find("another engine or another root"),
             std::string::npos);
 }
 
