@@ -371,6 +371,20 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   if (map["integrator"])
     options->integrator = ReadIntegrator(reader, map["integrator"], at("integrator"));
   if (map["engine"]) options->engine = ReadEngine(reader, map["engine"], at("engine"));
+  // Each engine has its own integrators (MarloPlantOptions::Validate).
+  const bool fixed_step = options->integrator == plants::IntegratorKind::kSemiExplicitEuler ||
+                          options->integrator == plants::IntegratorKind::kRungeKutta4;
+  if (options->engine == plants::PlantEngine::kJointSpace && !fixed_step) {
+    reader.Fail(at(map["integrator"] ? "integrator" : "engine"),
+                map["integrator"] ? map["integrator"] : map["engine"],
+                "the joint_space engine (the default) integrates with semi_explicit_euler or "
+                "runge_kutta4; Simbody's error-controlled integrators need engine: simbody");
+  }
+  if (options->engine == plants::PlantEngine::kSimbody &&
+      options->integrator == plants::IntegratorKind::kRungeKutta4) {
+    reader.Fail(at("integrator"), map["integrator"],
+                "runge_kutta4 is the joint_space engine's; engine: simbody has the others");
+  }
   if (map["accuracy"])
     options->accuracy = reader.Range(map["accuracy"], at("accuracy"), 0, 0.1, "", true);
 }

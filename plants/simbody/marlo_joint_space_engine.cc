@@ -13,21 +13,7 @@ using systems::kNumMotors;
 constexpr std::array<Side, 2> kLegSides = {Side::kRight, Side::kLeft};  // [LegIndex]
 
 TreeMultibodyOptions TreeOptions(const MarloPlantOptions& o) {
-  if (o.integrator != IntegratorKind::kSemiExplicitEuler &&
-      o.integrator != IntegratorKind::kRungeKutta4)
-    throw std::invalid_argument(
-        "MarloPlantOptions.integrator: the joint-space engine integrates with "
-        "semi_explicit_euler or runge_kutta4 (fixed steps), found " +
-        ToString(o.integrator));
-  if (o.contact_enabled && o.contact.model != ContactModel::kPenaltyTerrain)
-    throw std::invalid_argument(
-        "MarloPlantOptions.contact.model: the joint-space engine has only the penalty terrain "
-        "contact, found " +
-        ToString(o.contact.model));
-  if (o.loops != LoopClosureModel::kParallelogramCouplers)
-    throw std::invalid_argument(
-        "MarloPlantOptions.loops: the joint-space engine closes MARLO's loops as "
-        "parallelograms only (kParallelogramCouplers)");
+  // MarloPlantOptions::Validate has checked what this engine runs with.
   TreeMultibodyOptions t;
   t.multibody.root = o.planar ? RootMobility::kSagittalPlanar : RootMobility::kFloating;
   if (o.planar)

@@ -41,6 +41,23 @@ void MarloPlantOptions::Validate() const {
           "contact.tangential_stiffness", "a finite value > 0 N/m", contact.tangential_stiffness);
   Require(Finite(contact.tangential_damping) && contact.tangential_damping >= 0,
           "contact.tangential_damping", "a finite value >= 0 N s/m", contact.tangential_damping);
+  if (engine == PlantEngine::kJointSpace) {
+    if (integrator != IntegratorKind::kSemiExplicitEuler &&
+        integrator != IntegratorKind::kRungeKutta4)
+      throw std::invalid_argument(
+          "MarloPlantOptions.integrator: the joint-space engine integrates with "
+          "semi_explicit_euler or runge_kutta4 (fixed steps), found " +
+          ToString(integrator));
+    if (contact_enabled && contact.model != ContactModel::kPenaltyTerrain)
+      throw std::invalid_argument(
+          "MarloPlantOptions.contact.model: the joint-space engine has only the penalty terrain "
+          "contact, found " +
+          ToString(contact.model));
+    if (loops != LoopClosureModel::kParallelogramCouplers)
+      throw std::invalid_argument(
+          "MarloPlantOptions.loops: the joint-space engine closes MARLO's loops as "
+          "parallelograms only (kParallelogramCouplers)");
+  }
   if (engine == PlantEngine::kSimbody && integrator == IntegratorKind::kRungeKutta4)
     throw std::invalid_argument(
         "MarloPlantOptions.integrator: RungeKutta4 is the joint-space engine's "

@@ -100,3 +100,37 @@ TEST_F(ScenarioRunnerTest, ABadPolicyFailsTheBuildAndTheSummarySaysSo) {
 
 }  // namespace
 }  // namespace marlo::sim
+
+namespace marlo::sim {
+namespace {
+
+// The closed loop (estimator, policy, tracker, supervisor) on the two plant
+// engines: the same model and integrator, so the same walk to rounding.
+TEST(ScenarioRunnerEnginesTest, BothEnginesWalkTheSameScenario) {
+  RunSummary summaries[2];
+  for (const plants::PlantEngine engine :
+       {plants::PlantEngine::kSimbody, plants::PlantEngine::kJointSpace}) {
+    Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_push_forward.yaml", kModels);
+    scenario.plant_options.engine = engine;
+    RunOptions options;
+    options.out_dir =
+        fs::path(::testing::TempDir()) / ("marlo_sim_engines_" + plants::ToString(engine));
+    options.duration = 10;  // through the 200 N push at 8 s
+    options.render_diagram_png = false;
+    summaries[static_cast<int>(engine)] = RunScenario(scenario, options).summary;
+    fs::remove_all(options.out_dir);
+  }
+  const RunSummary& simbody = summaries[static_cast<int>(plants::PlantEngine::kSimbody)];
+  const RunSummary& joint = summaries[static_cast<int>(plants::PlantEngine::kJointSpace)];
+  ASSERT_TRUE(simbody.error.empty() && joint.error.empty()) << simbody.error << joint.error;
+  EXPECT_FALSE(simbody.fell);
+  EXPECT_FALSE(joint.fell);
+  EXPECT_GT(simbody.max_push_force_n, 199.0);
+  EXPECT_EQ(simbody.steps, joint.steps);
+  EXPECT_NEAR(simbody.distance_m, joint.distance_m, 1e-6);
+  EXPECT_NEAR(simbody.speed_rmse_mps, joint.speed_rmse_mps, 1e-6);
+  EXPECT_NEAR(simbody.max_tilt_deg, joint.max_tilt_deg, 1e-6);
+}
+
+}  // namespace
+}  // namespace marlo::sim

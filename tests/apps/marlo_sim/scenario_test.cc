@@ -82,6 +82,7 @@ plant_options:
   spin_friction: false
   integrator: runge_kutta_merson
   accuracy: 1e-4
+  engine: simbody
 log_period: 0.01
 initial_speed: 0.3
 seed: 42
@@ -110,6 +111,7 @@ seed: 42
   EXPECT_FALSE(s.plant_options.contact.spin_friction);
   EXPECT_EQ(s.plant_options.integrator, plants::IntegratorKind::kRungeKuttaMerson);
   EXPECT_DOUBLE_EQ(s.plant_options.accuracy, 1e-4);
+  EXPECT_EQ(s.plant_options.engine, plants::PlantEngine::kSimbody);
   EXPECT_DOUBLE_EQ(s.log_period, 0.01);
   EXPECT_DOUBLE_EQ(s.initial_speed, 0.3);
   EXPECT_EQ(s.seed, 42u);
@@ -301,6 +303,13 @@ TEST(ScenarioTest, OutOfRangeValuesAreErrors) {
               "expected true or false, found \"maybe\"");
   ExpectError("plant_options: {integrator: leapfrog}\n", "plant_options.integrator (line 1)",
               "expected semi_explicit_euler2, semi_explicit_euler, runge_kutta3");
+  ExpectError("plant_options: {engine: ode}\n", "plant_options.engine (line 1)",
+              "expected simbody or joint_space, found \"ode\"");
+  ExpectError("plant_options: {integrator: runge_kutta3}\n", "plant_options.integrator (line 1)",
+              "the joint_space engine (the default) integrates with semi_explicit_euler or "
+              "runge_kutta4");
+  ExpectError("plant_options: {engine: simbody, integrator: runge_kutta4}\n",
+              "plant_options.integrator (line 1)", "runge_kutta4 is the joint_space engine's");
   ExpectError("log_period: 0\n", "log_period (line 1)", "expected a number in [0.0001, 1] s");
   ExpectError("initial_speed: -5\n", "initial_speed (line 1)", "[-2, 2] m/s, found -5");
   ExpectError("seed: -3\n", "seed (line 1)", "expected an integer >= 0, found -3");
