@@ -1,8 +1,4 @@
-# The joint-space rigid-body dynamics of a robot description (no physics
-# engine): the MARLO plant's second engine (docs/plant.md).
-marlo_add_library(marlo_plants_tree
-  SOURCES
-    tree_multibody.cc
-  PUBLIC_DEPS
-    marlo_plants_model
-    Eigen3::Eigen)
+#The joint - space rigid - body dynamics of a robot description(no physics
+#engine) : the MARLO plant's second engine (docs/plant.md).
+marlo_add_library(
+    marlo_plants_tree SOURCES tree_multibody.cc PUBLIC_DEPS marlo_plants_model Eigen3::Eigen)

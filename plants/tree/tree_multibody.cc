@@ -389,6 +389,8 @@ void TreeMultibody::SetFixedRootOrientation(const Eigen::Matrix3d& world_from_ro
     throw std::logic_error(
         "TreeMultibody::SetFixedRootOrientation: the root's orientation is free");
   fixed_root_orientation_ = world_from_root;
+  q_last_.resize(0);  // the kinematics change with it
+  mass_valid_ = false;
   // The root link rides on the chain's last slide, which is along world z:
   // its frame is the held orientation and the slide keeps its direction.
   Body& b = bodies_[root_body_];
@@ -397,6 +399,15 @@ void TreeMultibody::SetFixedRootOrientation(const Eigen::Matrix3d& world_from_ro
 }
 
 void TreeMultibody::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
+  applied_.setZero();
+  for (Cache& c : cache_) c.external = Spatial{};
+  // The same state again (an engine reads its state before and after it
+  // steps): the kinematics stand, and the mass matrix with them.
+  if (q_last_.size() == q.size() && u_last_.size() == u.size() && q == q_last_ && u == u_last_)
+    return;
+  if (!(q_last_.size() == q.size() && q == q_last_)) mass_valid_ = false;
+  q_last_ = q;
+  u_last_ = u;
   // Tree coordinates from the independent ones.
   u_body_ = u;
   if (floating_ && root_nq_ == 7) {
@@ -424,7 +435,6 @@ void TreeMultibody::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& u)
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
     Cache& c = cache_[i];
-    c.external = Spatial{};
     if (b.kind == Kind::kFloating) continue;
     const double qi = b.rotor ? 0.0 : qt_(b.tree_index);
     const double qd = ut_(b.tree_index);
@@ -454,7 +464,6 @@ void TreeMultibody::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& u)
     else
       c.velocity.v += b.axis * qd;
   }
-  applied_.setZero();
 }
 
 Eigen::Vector3d TreeMultibody::PointPosition(int body, const Eigen::Vector3d& station) const {
@@ -646,6 +655,7 @@ void TreeMultibody::CompositeInertia() {
 }
 
 const Eigen::MatrixXd& TreeMultibody::MassMatrix() {
+  if (mass_valid_) return M_;
   CompositeInertia();
   M_tree_.setZero();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
@@ -699,6 +709,8 @@ const Eigen::MatrixXd& TreeMultibody::MassMatrix() {
   M_.setZero();
   for (int j = 0; j < nt_; ++j)
     for (const auto& [col, coef] : T_rows_[j]) M_.row(col) += coef * MT_.row(j);
+  llt_.compute(M_);
+  mass_valid_ = true;
   return M_;
 }
 
@@ -733,8 +745,7 @@ const Eigen::VectorXd& TreeMultibody::Accelerations() {
   } else {
     rhs_ += applied_;
   }
-  MassMatrix();
-  llt_.compute(M_);
+  MassMatrix();  // and its factorization, kept while q stays
   udot_body_ = llt_.solve(rhs_);
   utdot_.setZero();
   for (int j = 0; j < nt_; ++j)

@@ -92,7 +92,9 @@ class TreeMultibody {
   void SetFixedRootOrientation(const Eigen::Matrix3d& world_from_root);
 
   // Positions and velocities of every body for (q, u); clears the applied
-  // forces. q's quaternion is used as given (normalize it first).
+  // forces. q's quaternion is used as given (normalize it first). Loading the
+  // state it already holds costs nothing (the mass matrix and its
+  // factorization are kept while q stays).
   void SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& u);
 
   // Queries on the current state (world frame).
@@ -200,6 +202,10 @@ class TreeMultibody {
   Eigen::VectorXd udot_body_, udot_, utdot_;
   Eigen::MatrixXd M_tree_, MT_, M_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  // The last state's kinematics and mass matrix stay valid until q or u
+  // change.
+  Eigen::VectorXd q_last_, u_last_;
+  bool mass_valid_ = false;
   double gravity_ = 9.81;
 };
 
