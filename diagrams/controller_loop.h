@@ -2,7 +2,7 @@
 // The part of a walking diagram that does not depend on what the controller
 // drives: the walking controller, the operator command source, the log row
 // and its sink, wired to a robot side that offers a sensor output and a motor
-// torque input (the Simbody plant or the hardware I/O block). The simulation
+// torque input (the MARLO plant or the hardware I/O block). The simulation
 // and the hardware diagram both build on it, so they cannot wire the
 // controller differently.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The walking controller diagram: the same diagram runs against the Simbody
+// The walking controller diagram: the same diagram runs against the MARLO
 // plant (diagrams/walking_simulation.h) and against the robot's hardware I/O
 // block.
 //

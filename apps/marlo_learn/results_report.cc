@@ -253,7 +253,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
      << "` (apps/marlo_learn/results_report.cc) from the policies in `"
      << options.policies_dir.string() << "` and the testing libraries section 1 names (`"
      << test_library.parent_path().filename().string()
-     << "/`); the planar Simbody plant runs every simulation. How the policies are built: "
+     << "/`); the planar plant (its default joint-space engine, docs/plant.md) runs every "
+        "simulation. How the policies are built: "
         "docs/learning.md.\n\n";
   if (options.quick) md << "**Quick run: shortened simulations, not the reported figures.**\n\n";
 

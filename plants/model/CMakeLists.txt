@@ -8,6 +8,7 @@ marlo_add_library(marlo_plants_model
     marlo_kinematics.cc
     parallelogram_loop.cc
     multibody_options.cc
+    body_grouping.cc
   PUBLIC_DEPS
     Eigen3::Eigen
   PRIVATE_DEPS

@@ -1,10 +1,10 @@
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
 #include "plants/simbody/internal/simbody_model.h"
 
+#include "plants/model/body_grouping.h"
 #include "plants/model/parallelogram_loop.h"
 #include "plants/simbody/internal/linear_mobility_constraint.h"
 
@@ -30,71 +30,16 @@ SimTK::Mat33 ToMat33(const Eigen::Matrix3d& m) {
   return out;
 }
 
-// Mass properties of one Simbody body accumulated from the links merged into
-// it, all in the body frame: mass, first moment and the inertia about the
-// body origin (Simbody's MassProperties convention).
-struct MassAccumulator {
-  double mass = 0;
-  Vec3 first_moment{0};
-  SimTK::Mat33 inertia_about_origin{0};
-
-  void Add(const Inertial& inertial, const Transform& X_BL) {
-    if (inertial.mass <= 0) return;
-    const Vec3 com_B = X_BL * ToVec3(inertial.com);
-    const SimTK::Mat33 R = X_BL.R().asMat33();
-    const SimTK::Mat33 I_com_B = R * ToMat33(inertial.inertia_about_com) * ~R;
-    // Parallel axis: I_o = I_c + m (|c|^2 1 - c c^T).
-    const SimTK::Mat33 shift =
-        inertial.mass * (SimTK::Mat33(1) * (~com_B * com_B) - com_B * ~com_B);
-    inertia_about_origin += I_com_B + shift;
-    mass += inertial.mass;
-    first_moment += inertial.mass * com_B;
-  }
-
-  // Takes out a part (mass m at point p, inertia I_p about p, body frame)
-  // that is represented by another body moving the same way.
-  void Remove(double m, const Vec3& p, const SimTK::Mat33& I_p) {
-    const SimTK::Mat33 shift = m * (SimTK::Mat33(1) * (~p * p) - p * ~p);
-    inertia_about_origin -= I_p + shift;
-    mass -= m;
-    first_moment -= m * p;
-  }
-
-  // Positive mass and a central inertia whose principal moments are positive
-  // and obey the triangle inequality.
-  bool IsPhysical() const {
-    if (!(mass > 0)) return false;
-    const Vec3 c = first_moment / mass;
-    const SimTK::Mat33 I = inertia_about_origin - mass * (SimTK::Mat33(1) * (~c * c) - c * ~c);
-    Eigen::Matrix3d central;
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) central(r, k) = (I(r, k) + I(k, r)) / 2;
-    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(central).eigenvalues();
-    return p.minCoeff() > 0 && p[0] + p[1] >= p[2] && p[1] + p[2] >= p[0] && p[0] + p[2] >= p[1];
-  }
-
-  MassProperties ToMassProperties() const {
-    if (mass <= 0) return MassProperties(0, Vec3(0), Inertia(0));
-    const SimTK::Mat33 sym = (inertia_about_origin + ~inertia_about_origin) / 2;
-    return MassProperties(mass, first_moment / mass, Inertia(SimTK::SymMat33(sym)));
-  }
-};
-
-bool IsMobileType(Joint::Type type) { return type != Joint::Type::kFixed; }
-
-// Simbody rejects a massless body with inertia, so a rotor gets this much of
-// its housing's mass, taken out of the housing at the rotor axis: moving mass
-// from the housing to a point of the rotor's axis, which the housing carries
-// along, changes neither the kinetic nor the potential energy.
-constexpr double kRotorMass = 1e-3;  // kg
+MassProperties ToMassProperties(const BodyMassProperties& mp) {
+  if (mp.mass <= 0) return MassProperties(0, Vec3(0), Inertia(0));
+  const SimTK::Mat33 sym = ToMat33((mp.inertia + mp.inertia.transpose()) / 2);
+  return MassProperties(mp.mass, ToVec3(mp.center_of_mass()), Inertia(SimTK::SymMat33(sym)));
+}
 
 // A rotor of axial inertia J as a disk (transverse J/2), in its own frame
 // whose z is the spin axis.
-SimTK::Mat33 RotorInertia(double J) {
-  SimTK::Mat33 I(0);
-  I(0, 0) = I(1, 1) = J / 2;
-  I(2, 2) = J;
-  return I;
+SimTK::Mat33 RotorInertiaAboutZ(double J) {
+  return ToMat33(RotorInertia(J, Eigen::Vector3d::UnitZ()));
 }
 
 // A parallelogram loop (plants/model/parallelogram_loop.h) as two linear
@@ -137,92 +82,20 @@ std::unique_ptr<SimbodyModel> BuildSimbodyModel(const RobotDescription& robot,
                                                 const MultibodyOptions& options) {
   options.Validate();
   if (robot.links.empty()) throw std::invalid_argument(Where(robot) + " has no links");
-  std::set<std::string> locked;
-  for (const std::string& name : options.locked_joints) {
-    bool found = false;
-    for (const Joint& j : robot.joints) found = found || j.name == name;
-    if (!found)
-      throw std::invalid_argument("MultibodyOptions::locked_joints names joint '" + name +
-                                  "', which " + Where(robot) + " does not have");
-    locked.insert(name);
-  }
+  // Bodies, their mass properties and the rotors: the same for both engines.
+  const BodyGrouping grouping = GroupBodies(robot, options);
+  const std::set<std::string>& locked = grouping.locked;
 
   auto model = std::make_unique<SimbodyModel>();
   model->applied = SimTK::Force::DiscreteForces(model->forces, model->matter);
   model->total_mass = robot.total_mass();
-
-  // Pass 1: which body each link belongs to (fixed and locked joints merge the
-  // child into its parent's body) and the link's pose in that body.
-  struct Group {
-    std::string owner_link;  // the link whose frame is the body frame
-    Transform X_BL;
-  };
-  std::map<std::string, Group> group_of;
-  group_of[robot.root_link] = {robot.root_link, Transform()};
-  for (const Joint& joint : robot.joints) {
-    const auto parent = group_of.find(joint.parent);
-    if (parent == group_of.end())
-      throw std::invalid_argument(Where(robot) + ": joint '" + joint.name + "' has parent '" +
-                                  joint.parent +
-                                  "' listed after it (joints must be in tree order)");
-    const bool merged = !IsMobileType(joint.type) || locked.count(joint.name) > 0;
-    if (merged) {
-      group_of[joint.child] = {parent->second.owner_link,
-                               parent->second.X_BL * ToTransform(joint.origin)};
-    } else {
-      group_of[joint.child] = {joint.child, Transform()};
-    }
-  }
-  std::map<std::string, MassAccumulator> mass_of;
-  for (const Link& link : robot.links) {
-    const auto g = group_of.find(link.name);
-    if (g == group_of.end())
-      throw std::invalid_argument(Where(robot) + ": link '" + link.name +
-                                  "' is not connected to the root '" + robot.root_link + "'");
-    mass_of[g->second.owner_link].Add(link.inertial, g->second.X_BL);
-  }
-
-  // A rotor's mass and inertia are part of its housing link (the URDF's hip
-  // includes its motors); carve them out so the rotor body can carry them and
-  // spin with N qdot about its axis.
-  auto rotor_frame_in_housing = [&](const Joint& joint) {
-    const Group& parent_group = group_of[joint.parent];
-    return parent_group.X_BL * ToTransform(joint.origin) *
-           Transform(Rotation(UnitVec3(ToVec3(joint.axis)), SimTK::ZAxis));
-  };
-  auto has_rotor = [&](const Actuator& actuator) {
-    if (!options.rotor_inertia || actuator.rotor_inertia <= 0) return false;
-    const Joint& joint = robot.joint(actuator.joint);
-    if (locked.count(joint.name)) return false;  // a locked joint's rotor does not spin
-    if (joint.type != Joint::Type::kRevolute && joint.type != Joint::Type::kContinuous)
-      throw std::invalid_argument(Where(robot) + ": actuator '" + actuator.name +
-                                  "' has a rotor inertia but drives joint '" + joint.name +
-                                  "', which is not revolute");
-    return true;
-  };
-  for (const Actuator& actuator : robot.actuators) {
-    if (!has_rotor(actuator)) continue;
-    const Joint& joint = robot.joint(actuator.joint);
-    const std::string& housing = group_of[joint.parent].owner_link;
-    if (housing == robot.root_link && options.root == RootMobility::kWelded) continue;
-    const Transform X_HR = rotor_frame_in_housing(joint);
-    const SimTK::Mat33 R = X_HR.R().asMat33();
-    MassAccumulator& acc = mass_of[housing];
-    acc.Remove(kRotorMass, X_HR.p(), R * RotorInertia(actuator.rotor_inertia) * ~R);
-    const bool valid = acc.IsPhysical();
-    if (!valid)
-      throw std::invalid_argument(Where(robot) + ": the rotor of actuator '" + actuator.name +
-                                  "' (inertia " + std::to_string(actuator.rotor_inertia) +
-                                  " kg m^2) is larger than its housing link '" + housing +
-                                  "' can contain");
-  }
 
   SimTK::SimbodyMatterSubsystem& matter = model->matter;
   std::map<std::string, SimTK::MobilizedBodyIndex> body_of_owner;
 
   // The root.
   {
-    const MassProperties mp = mass_of[robot.root_link].ToMassProperties();
+    const MassProperties mp = ToMassProperties(grouping.mass_of.at(robot.root_link));
     switch (options.root) {
       case RootMobility::kWelded:
         // A welded root is part of the ground: it cannot move, so its mass
@@ -265,15 +138,15 @@ std::unique_ptr<SimbodyModel> BuildSimbodyModel(const RobotDescription& robot,
   // Pass 2: one mobilizer per mobile joint.
   std::map<std::string, Transform> joint_frame_in_parent_body;  // X_PJ with z/x along the axis
   for (const Joint& joint : robot.joints) {
-    const Group& parent_group = group_of[joint.parent];
-    const SimTK::MobilizedBodyIndex parent_body = body_of_owner.at(parent_group.owner_link);
-    if (!IsMobileType(joint.type)) continue;
+    const BodyGrouping::Group& parent_group = grouping.group_of.at(joint.parent);
+    const SimTK::MobilizedBodyIndex parent_body = body_of_owner.at(parent_group.owner);
+    if (joint.type == Joint::Type::kFixed) continue;
     if (locked.count(joint.name)) {
       model->joints[joint.name] = {parent_body, true};
       continue;
     }
-    const MassProperties mp = mass_of[joint.child].ToMassProperties();
-    const Transform X_PJ = parent_group.X_BL * ToTransform(joint.origin);
+    const MassProperties mp = ToMassProperties(grouping.mass_of.at(joint.child));
+    const Transform X_PJ = ToTransform(parent_group.X_BL * joint.origin);
     const UnitVec3 axis(ToVec3(joint.axis));
     MobilizedBody& parent = matter.updMobilizedBody(parent_body);
     const SimTK::Body::Rigid body(mp);
@@ -335,21 +208,21 @@ std::unique_ptr<SimbodyModel> BuildSimbodyModel(const RobotDescription& robot,
   }
 
   for (const Link& link : robot.links) {
-    const Group& g = group_of[link.name];
-    model->links[link.name] = {body_of_owner.at(g.owner_link), g.X_BL};
+    const BodyGrouping::Group& g = grouping.group_of.at(link.name);
+    model->links[link.name] = {body_of_owner.at(g.owner), ToTransform(g.X_BL)};
   }
 
   // Rotors.
   std::vector<SimTK::MobilizedBodyIndex> gear_mobilizers;
   std::vector<LinearMobilityEquation> gear_equations;
   {
-    for (const Actuator& actuator : robot.actuators) {
-      if (!has_rotor(actuator)) continue;
-      const Joint& joint = robot.joint(actuator.joint);
-      const double J = actuator.rotor_inertia;
+    for (const BodyGrouping::Rotor& r : grouping.rotors) {
+      const Actuator& actuator = *r.actuator;
+      const Joint& joint = *r.joint;
       const SimTK::Body::Rigid rotor_body(
-          MassProperties(kRotorMass, Vec3(0), Inertia(SimTK::SymMat33(RotorInertia(J)))));
-      const SimTK::MobilizedBodyIndex housing = body_of_owner.at(group_of[joint.parent].owner_link);
+          MassProperties(kRotorMass, Vec3(0),
+                         Inertia(SimTK::SymMat33(RotorInertiaAboutZ(actuator.rotor_inertia)))));
+      const SimTK::MobilizedBodyIndex housing = body_of_owner.at(r.housing);
       MobilizedBody::Pin rotor(matter.updMobilizedBody(housing),
                                joint_frame_in_parent_body.at(joint.name), rotor_body, Transform());
       gear_mobilizers.push_back(rotor.getMobilizedBodyIndex());

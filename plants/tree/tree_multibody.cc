@@ -1,11 +1,11 @@
 #include "plants/tree/tree_multibody.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
 
+#include "plants/model/body_grouping.h"
 #include "plants/model/parallelogram_loop.h"
 
 namespace marlo::plants {
@@ -16,40 +16,6 @@ using Eigen::Vector3d;
 
 std::string Where(const RobotDescription& robot) {
   return "robot '" + robot.name + "' (" + robot.source_file + ")";
-}
-
-// Mass, first moment and inertia about the body origin, body axes.
-struct MassProperties {
-  double mass = 0;
-  Vector3d first_moment = Vector3d::Zero();
-  Matrix3d inertia = Matrix3d::Zero();
-
-  // Adds a part of mass m, centre c and central inertia I_c (body frame).
-  void Add(double m, const Vector3d& c, const Matrix3d& I_c) {
-    inertia += I_c + m * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose());
-    mass += m;
-    first_moment += m * c;
-  }
-  void Remove(double m, const Vector3d& c, const Matrix3d& I_c) { Add(-m, c, -I_c); }
-
-  // Positive mass, central inertia with positive principal moments obeying
-  // the triangle inequality.
-  bool IsPhysical() const {
-    if (!(mass > 0)) return false;
-    const Vector3d c = first_moment / mass;
-    const Matrix3d central =
-        inertia - mass * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose());
-    const Vector3d p =
-        Eigen::SelfAdjointEigenSolver<Matrix3d>((central + central.transpose()) / 2).eigenvalues();
-    return p.minCoeff() > 0 && p[0] + p[1] >= p[2] && p[1] + p[2] >= p[0] && p[0] + p[2] >= p[1];
-  }
-};
-
-// As the Simbody builder: a rotor carries this much of its housing's mass, at
-// its axis (which changes neither energy), and is a disk about its axis.
-constexpr double kRotorMass = 1e-3;  // kg
-Matrix3d RotorInertia(double J, const Vector3d& axis) {
-  return J / 2 * (Matrix3d::Identity() - axis * axis.transpose()) + J * axis * axis.transpose();
 }
 
 Matrix3d Skew(const Vector3d& v) {
@@ -74,84 +40,18 @@ void TreeMultibody::Build(const RobotDescription& robot) {
     throw std::invalid_argument("TreeMultibody: " + Where(robot) +
                                 " has loops and the joint-space engine closes only parallelograms "
                                 "(LoopClosureModel::kParallelogramCouplers)");
-  std::set<std::string> locked;
-  for (const std::string& name : o.locked_joints) {
-    bool found = false;
-    for (const Joint& j : robot.joints) found = found || j.name == name;
-    if (!found)
-      throw std::invalid_argument("MultibodyOptions::locked_joints names joint '" + name +
-                                  "', which " + Where(robot) + " does not have");
-    locked.insert(name);
-  }
+  const BodyGrouping grouping = GroupBodies(robot, o);
+  const std::set<std::string>& locked = grouping.locked;
   total_mass_ = robot.total_mass();
-
-  // Which body each link belongs to and its frame in that body (fixed and
-  // locked joints merge a child into its parent).
-  struct Group {
-    std::string owner;
-    Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
-  };
-  std::map<std::string, Group> group_of;
-  group_of[robot.root_link] = {robot.root_link, Eigen::Isometry3d::Identity()};
-  auto mobile = [&](const Joint& j) {
-    return j.type != Joint::Type::kFixed && locked.count(j.name) == 0;
-  };
-  for (const Joint& joint : robot.joints) {
-    const auto parent = group_of.find(joint.parent);
-    if (parent == group_of.end())
-      throw std::invalid_argument(Where(robot) + ": joint '" + joint.name + "' has parent '" +
-                                  joint.parent +
-                                  "' listed after it (joints must be in tree order)");
-    if (mobile(joint)) {
-      if (joint.type == Joint::Type::kFloating || joint.type == Joint::Type::kPlanar)
-        throw std::invalid_argument("TreeMultibody: " + Where(robot) + ": joint '" + joint.name +
-                                    "' is floating or planar; the joint-space engine supports "
-                                    "them only as the root's mobility");
-      group_of[joint.child] = {joint.child, Eigen::Isometry3d::Identity()};
-    } else {
-      group_of[joint.child] = {parent->second.owner, parent->second.X_BL * joint.origin};
-    }
-  }
-  std::map<std::string, MassProperties> mass_of;
-  for (const Link& link : robot.links) {
-    const auto g = group_of.find(link.name);
-    if (g == group_of.end())
-      throw std::invalid_argument(Where(robot) + ": link '" + link.name +
-                                  "' is not connected to the root '" + robot.root_link + "'");
-    if (link.inertial.mass <= 0) continue;
-    const Matrix3d R = g->second.X_BL.linear();
-    mass_of[g->second.owner].Add(link.inertial.mass, g->second.X_BL * link.inertial.com,
-                                 R * link.inertial.inertia_about_com * R.transpose());
-  }
-
-  // Rotors: carved out of their housings.
-  struct RotorSpec {
-    const Actuator* actuator;
-    const Joint* joint;
-  };
-  std::vector<RotorSpec> rotors;
+  const auto& group_of = grouping.group_of;
+  auto mobile = [&](const Joint& j) { return grouping.IsMobile(j); };
+  for (const Joint& joint : robot.joints)
+    if (mobile(joint) &&
+        (joint.type == Joint::Type::kFloating || joint.type == Joint::Type::kPlanar))
+      throw std::invalid_argument("TreeMultibody: " + Where(robot) + ": joint '" + joint.name +
+                                  "' is floating or planar; the joint-space engine supports "
+                                  "them only as the root's mobility");
   const bool welded = o.root == RootMobility::kWelded;
-  for (const Actuator& actuator : robot.actuators) {
-    if (!o.rotor_inertia || actuator.rotor_inertia <= 0) continue;
-    const Joint& joint = robot.joint(actuator.joint);
-    if (locked.count(joint.name)) continue;
-    if (joint.type != Joint::Type::kRevolute && joint.type != Joint::Type::kContinuous)
-      throw std::invalid_argument(Where(robot) + ": actuator '" + actuator.name +
-                                  "' has a rotor inertia but drives joint '" + joint.name +
-                                  "', which is not revolute");
-    const Group& housing = group_of[joint.parent];
-    if (housing.owner == robot.root_link && welded) continue;
-    const Eigen::Isometry3d X_HJ = group_of[joint.parent].X_BL * joint.origin;
-    const Vector3d axis_H = X_HJ.linear() * joint.axis;
-    MassProperties& acc = mass_of[housing.owner];
-    acc.Remove(kRotorMass, X_HJ.translation(), RotorInertia(actuator.rotor_inertia, axis_H));
-    if (!acc.IsPhysical())
-      throw std::invalid_argument(Where(robot) + ": the rotor of actuator '" + actuator.name +
-                                  "' (inertia " + std::to_string(actuator.rotor_inertia) +
-                                  " kg m^2) is larger than its housing link '" + housing.owner +
-                                  "' can contain");
-    rotors.push_back({&actuator, &joint});
-  }
 
   // Loops: the dependent hinges.
   std::map<std::string, std::pair<ParallelogramLoop, bool>> dependent;  // joint -> (loop, is c)
@@ -185,14 +85,14 @@ void TreeMultibody::Build(const RobotDescription& robot) {
     return static_cast<int>(bodies_.size()) - 1;
   };
   auto set_mass = [&](Body& b, const std::string& owner) {
-    const MassProperties& mp = mass_of[owner];
+    const BodyMassProperties& mp = grouping.mass_of.at(owner);
     b.mass = mp.mass;
     b.first_moment = mp.first_moment;
     b.inertia = mp.inertia;
   };
   int tree_count = 0;
   if (!welded) {
-    if (!(mass_of[robot.root_link].mass > 0))
+    if (!(grouping.mass_of.at(robot.root_link).mass > 0))
       throw std::invalid_argument(Where(robot) + ": a moving root link '" + robot.root_link +
                                   "' needs a mass > 0");
     std::vector<Vector3d> slides;
@@ -240,7 +140,7 @@ void TreeMultibody::Build(const RobotDescription& robot) {
   std::map<std::string, int> body_of_joint;
   for (const Joint& joint : robot.joints) {
     if (!mobile(joint)) continue;
-    const Group& parent_group = group_of[joint.parent];
+    const BodyGrouping::Group& parent_group = group_of.at(joint.parent);
     Body b;
     b.parent = body_of_owner.at(parent_group.owner);
     const Eigen::Isometry3d X_PJ = parent_group.X_BL * joint.origin;
@@ -267,26 +167,23 @@ void TreeMultibody::Build(const RobotDescription& robot) {
     body_of_joint[joint.name] = index;
   }
   for (const Link& link : robot.links) {
-    const Group& g = group_of[link.name];
+    const BodyGrouping::Group& g = group_of.at(link.name);
     link_body_.push_back({link.name, body_of_owner.at(g.owner)});
     link_in_body_.push_back(g.X_BL);
   }
-  std::vector<std::pair<int, double>> rotor_of;  // rotor body -> (joint body, gear)
-  for (const RotorSpec& r : rotors) {
-    const Group& housing = group_of[r.joint->parent];
+  std::vector<std::pair<int, double>> rotor_of;  // (rotor body, gear ratio)
+  for (const BodyGrouping::Rotor& r : grouping.rotors) {
     Body b;
-    b.parent = body_of_owner.at(housing.owner);
-    const Eigen::Isometry3d X_HJ = housing.X_BL * r.joint->origin;
-    b.R_pj = X_HJ.linear();
-    b.p_pj = X_HJ.translation();
+    b.parent = body_of_owner.at(r.housing);
+    b.R_pj = r.X_HJ.linear();
+    b.p_pj = r.X_HJ.translation();
     b.axis = r.joint->axis.normalized();
     b.kind = Kind::kRevolute;
     b.rotor = true;
     b.mass = kRotorMass;
     b.inertia = RotorInertia(r.actuator->rotor_inertia, b.axis);
     b.tree_index = tree_count++;
-    rotor_of.push_back({add_body(b), 0.0});
-    rotor_of.back().second = r.actuator->gear_ratio;
+    rotor_of.push_back({add_body(b), r.actuator->gear_ratio});
   }
   nt_ = tree_count;
 
@@ -321,8 +218,8 @@ void TreeMultibody::Build(const RobotDescription& robot) {
     T_rows_[row] = {{column_of(p.joint_b), s * sign * p.sign_b},
                     {column_of(p.joint_a), -s * sign * p.sign_a}};
   }
-  for (std::size_t i = 0; i < rotors.size(); ++i) {
-    const int joint_row = bodies_[body_of_joint.at(rotors[i].joint->name)].tree_index;
+  for (std::size_t i = 0; i < grouping.rotors.size(); ++i) {
+    const int joint_row = bodies_[body_of_joint.at(grouping.rotors[i].joint->name)].tree_index;
     for (const auto& [col, coef] : T_rows_[joint_row])
       T_rows_[bodies_[rotor_of[i].first].tree_index].push_back({col, coef * rotor_of[i].second});
   }

@@ -118,8 +118,8 @@ TEST(TreeMultibodyTest, RotorInertiaIsReflectedThroughTheGear) {
       "arm_on_a_cart.urdf");
   TreeMultibodyOptions no_rotor;
   no_rotor.multibody.rotor_inertia = false;
-  // A welded base's rotor spins on the world: Simbody's builder leaves it
-  // out, and so does this one; on a moving base it counts.
+  // On a welded base the rotor spins on the world; on a base that only
+  // translates the housing does not turn either: both reflect N^2 J.
   TreeMultibody welded(robot, Welded());
   const double theta = 0.4, torque = 3.0, I_pivot = 0.1 + 1.0 * 0.25;
   const double gravity_torque = -9.81 * 1.0 * 0.5 * std::sin(theta);
@@ -128,7 +128,8 @@ TEST(TreeMultibodyTest, RotorInertiaIsReflectedThroughTheGear) {
   u << 2.0;
   welded.SetState(q, u);
   welded.AddGeneralizedForce(0, torque);
-  EXPECT_NEAR(welded.Accelerations()[0], (torque + gravity_torque) / I_pivot, 1e-10);
+  EXPECT_NEAR(welded.Accelerations()[0], (torque + gravity_torque) / (I_pivot + 50.0 * 50.0 * 1e-3),
+              1e-10);
 
   TreeMultibodyOptions sliding;
   sliding.multibody.root = RootMobility::kSagittalPlanar;
