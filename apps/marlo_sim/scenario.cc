@@ -303,7 +303,8 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   reader.CheckKeys(map, path,
                    {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
                     "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate",
-                    "swing_retraction_rate", "swing_retraction_max"});
+                    "swing_retraction_rate", "swing_retraction_max", "lateral_velocity_gain",
+                    "lateral_max_offset", "roll_kp", "roll_kd"});
   // Each key optional; the field keeps its default when the key is absent.
   const auto read = [&](const char* key, double lo, double hi, const char* unit, auto& field) {
     if (map[key]) field = reader.Range(map[key], path + "." + key, lo, hi, unit);
@@ -316,6 +317,10 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   read("swing_extension_rate", 0, 20, "rad/s", scenario->swing_extension_rate);
   read("swing_retraction_rate", 0, 20, "rad/s", scenario->swing_retraction_rate);
   read("swing_retraction_max", 0, 1, "rad", scenario->swing_retraction_max);
+  read("lateral_velocity_gain", 0, 2, "m/(m/s)", scenario->lateral_velocity_gain);
+  read("lateral_max_offset", 0, 0.5, "m", scenario->lateral_max_offset);
+  read("roll_kp", 0, 5000, "N m/rad", scenario->roll_kp);
+  read("roll_kd", 0, 500, "N m s/rad", scenario->roll_kd);
   read("step_foot_placement_gain", 0, 5, "rad/(m/s)", scenario->step_foot_placement_gain);
 }
 
@@ -556,6 +561,10 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.swing_extension_rate = scenario.swing_extension_rate;
   config.controller.swing_retraction_rate = scenario.swing_retraction_rate;
   config.controller.swing_retraction_max = scenario.swing_retraction_max;
+  config.controller.lateral.k_velocity = scenario.lateral_velocity_gain;
+  config.controller.lateral.max_offset = scenario.lateral_max_offset;
+  config.controller.lateral.kp_roll = scenario.roll_kp;
+  config.controller.lateral.kd_roll = scenario.roll_kd;
   config.plant = scenario.plant_options;
   config.plant.planar = scenario.planar;
   config.terrain = scenario.terrain;

@@ -68,6 +68,11 @@ struct Scenario {
   double swing_extension_rate = 4.0;       // rad/s of swing knee past T
   double swing_retraction_rate = 2.0;      // rad/s of swing leg past T
   double swing_retraction_max = 0.2;       // rad, the retraction's bound
+  // The 3D robot's lateral foot placement (LateralFootPlacementConfig).
+  double lateral_velocity_gain = 0.25;  // m of foot offset per m/s
+  double lateral_max_offset = 0.15;     // m
+  double roll_kp = 400.0;               // N m/rad, joint side
+  double roll_kd = 40.0;                // N m s/rad
 };
 
 // Limits the reader enforces (beyond the plant's own, which it mirrors).

@@ -182,6 +182,22 @@ TEST(ScenarioTest, ControllerGains) {
                 .controller.swing_retraction_rate,
             1.5);
   ExpectError("controller: {swing_retraction_rate: -1}\n", "controller.swing_retraction_rate", "");
+  // The 3D lateral foot placement's gains: the scenario's defaults are the
+  // block's.
+  const systems::LateralFootPlacementConfig lateral;
+  EXPECT_EQ(defaults.lateral_velocity_gain, lateral.k_velocity);
+  EXPECT_EQ(defaults.lateral_max_offset, lateral.max_offset);
+  EXPECT_EQ(defaults.roll_kp, lateral.kp_roll);
+  EXPECT_EQ(defaults.roll_kd, lateral.kd_roll);
+  const auto tuned = ToWalkingSimulationConfig(
+      Parse("controller: {lateral_velocity_gain: 0.35, lateral_max_offset: 0.2, roll_kp: 800, "
+            "roll_kd: 80}\n"));
+  EXPECT_EQ(tuned.controller.lateral.k_velocity, 0.35);
+  EXPECT_EQ(tuned.controller.lateral.max_offset, 0.2);
+  EXPECT_EQ(tuned.controller.lateral.kp_roll, 800);
+  EXPECT_EQ(tuned.controller.lateral.kd_roll, 80);
+  ExpectError("controller: {roll_kd: -1}\n", "controller.roll_kd", "");
+  ExpectError("controller: {lateral_max_offset: 0.9}\n", "controller.lateral_max_offset", "");
   EXPECT_EQ(defaults.swing_retraction_max, 0.2);
   EXPECT_EQ(ToWalkingSimulationConfig(Parse("controller: {swing_retraction_max: 0.35}\n"))
                 .controller.swing_retraction_max,
