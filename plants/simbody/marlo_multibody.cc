@@ -93,7 +93,8 @@ void RequireFinite(double value, const std::string& what) {
 }  // namespace
 
 struct MarloPlantState::Impl {
-  SimTK::State state;                                       // the Simbody engine's
+  // One of the two: copying a state copies only its engine's part.
+  std::optional<SimTK::State> state;                        // the Simbody engine's
   std::optional<MarloJointSpaceEngine::State> joint_space;  // or the joint-space engine's
   std::uint64_t revision = 0;
   std::uint64_t sequence = 0;
@@ -113,7 +114,7 @@ MarloPlantState& MarloPlantState::operator=(MarloPlantState&&) noexcept = defaul
 bool MarloPlantState::empty() const { return impl_ == nullptr; }
 double MarloPlantState::time() const {
   if (!impl_) return 0.0;
-  return impl_->joint_space ? impl_->joint_space->time : impl_->state.getTime();
+  return impl_->joint_space ? impl_->joint_space->time : impl_->state->getTime();
 }
 std::uint64_t MarloPlantState::revision() const { return impl_ ? impl_->revision : 0; }
 
@@ -649,12 +650,12 @@ void MarloMultibody::SetState(const MarloPlantState& state) {
     throw std::invalid_argument(
         "MarloMultibody::SetState: the state comes from the joint-space engine, this plant is "
         "Simbody's");
-  if (state.impl_->state.getNY() != d.state().getNY())
+  if (state.impl_->state->getNY() != d.state().getNY())
     throw std::invalid_argument(
-        "MarloMultibody::SetState: the state has " + std::to_string(state.impl_->state.getNY()) +
+        "MarloMultibody::SetState: the state has " + std::to_string(state.impl_->state->getNY()) +
         " continuous variables, this plant " + std::to_string(d.state().getNY()) +
         ": it comes from a plant with other options");
-  d.integrator->initialize(state.impl_->state);
+  d.integrator->initialize(*state.impl_->state);
   d.revision = state.impl_->revision;
   d.sequence = state.impl_->sequence;
   d.applied_torque = state.impl_->applied_torque;
