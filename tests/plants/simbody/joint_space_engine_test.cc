@@ -10,6 +10,7 @@
 #include "plants/model/urdf_loader.h"
 #include "plants/simbody/marlo_multibody.h"
 #include "plants/terrain/terrain.h"
+#include "tests/plants/common/test_robots.h"
 
 namespace marlo::plants {
 namespace {
@@ -17,11 +18,7 @@ namespace {
 using systems::kNumMotors;
 using Torques = std::array<double, kNumMotors>;
 
-const RobotDescription& Marlo() {
-  static const RobotDescription robot =
-      LoadRobotDescription(std::string(MARLO_SOURCE_DIR) + "/" + kMarloUrdfRelativePath);
-  return robot;
-}
+using testing::Marlo;
 
 MarloPlantOptions Options(bool planar, PlantEngine engine) {
   MarloPlantOptions o;

@@ -11,6 +11,7 @@
 #include "plants/model/marlo_kinematics.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/terrain/terrain.h"
+#include "tests/plants/common/test_robots.h"
 
 namespace marlo::plants {
 namespace {
@@ -18,11 +19,7 @@ namespace {
 using systems::kNumMotors;
 using Torques = std::array<double, kNumMotors>;
 
-const RobotDescription& Marlo() {
-  static const RobotDescription robot =
-      LoadRobotDescription(std::string(MARLO_SOURCE_DIR) + "/" + kMarloUrdfRelativePath);
-  return robot;
-}
+using testing::Marlo;
 
 MarloPlantOptions Options(bool planar, PlantEngine engine = PlantEngine::kSimbody) {
   MarloPlantOptions o;

@@ -7,6 +7,7 @@
 
 #include "plants/model/urdf_loader.h"
 #include "tests/plants/common/double_pendulum_closed_form.h"
+#include "tests/plants/common/test_robots.h"
 
 namespace marlo::plants {
 namespace {
@@ -48,15 +49,7 @@ TEST(MultibodyBuilderTest, DoublePendulumMatchesClosedForm) {
 // 1/2 w^T I_com w in world axes, which checks the URDF-to-Simbody inertia
 // conversion (shift to the body origin, argument order).
 TEST(MultibodyBuilderTest, InertiaConversionMatchesKineticEnergy) {
-  const std::string urdf = R"(<robot name="block">
-  <link name="block">
-    <inertial>
-      <origin xyz="0.1 -0.2 0.3" rpy="0.3 -0.2 0.5"/>
-      <mass value="2.0"/>
-      <inertia ixx="0.5" ixy="0.05" ixz="-0.03" iyy="0.4" iyz="0.02" izz="0.3"/>
-    </inertial>
-  </link></robot>)";
-  const RobotDescription robot = ParseRobotDescription(urdf, "block.urdf");
+  const RobotDescription robot = testing::FreeBlock();
   MultibodyOptions options;
   options.root = RootMobility::kFloating;
   MultibodyModel model(robot, options);
@@ -78,18 +71,7 @@ TEST(MultibodyBuilderTest, InertiaConversionMatchesKineticEnergy) {
 // A geared rotor adds N^2 J to the joint it drives when the housing is still,
 // and gravity plus the joint torque then accelerate both.
 TEST(MultibodyBuilderTest, RotorInertiaIsReflectedThroughTheGear) {
-  const std::string urdf = R"(<robot name="arm">
-  <link name="base"/>
-  <link name="arm">
-    <inertial><origin xyz="0 0 -0.5"/><mass value="1.0"/>
-      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.01"/></inertial>
-  </link>
-  <joint name="pivot" type="continuous"><parent link="base"/><child link="arm"/>
-    <axis xyz="0 1 0"/></joint>
-  <actuator name="pivot_motor" joint="pivot" gear_ratio="50" rotor_inertia="1e-3"
-            motor_torque_limit="5"/>
-  </robot>)";
-  const RobotDescription robot = ParseRobotDescription(urdf, "arm.urdf");
+  const RobotDescription robot = testing::GearedArm();
   MultibodyModel with_rotor(robot);
   MultibodyOptions no_rotor_options;
   no_rotor_options.rotor_inertia = false;

@@ -7,6 +7,7 @@
 
 #include "plants/model/urdf_loader.h"
 #include "tests/plants/common/double_pendulum_closed_form.h"
+#include "tests/plants/common/test_robots.h"
 
 namespace marlo::plants {
 namespace {
@@ -54,15 +55,7 @@ TEST(TreeMultibodyTest, DoublePendulumMatchesClosedForm) {
 // centre of mass at rest), free fall of the centre of mass, and Euler's
 // equations for the rotation.
 TEST(TreeMultibodyTest, FreeBodyFallsAndTurnsAsEulersEquationsSay) {
-  const std::string urdf = R"(<robot name="block">
-  <link name="block">
-    <inertial>
-      <origin xyz="0.1 -0.2 0.3" rpy="0.3 -0.2 0.5"/>
-      <mass value="2.0"/>
-      <inertia ixx="0.5" ixy="0.05" ixz="-0.03" iyy="0.4" iyz="0.02" izz="0.3"/>
-    </inertial>
-  </link></robot>)";
-  const RobotDescription robot = ParseRobotDescription(urdf, "block.urdf");
+  const RobotDescription robot = testing::FreeBlock();
   TreeMultibodyOptions options;
   options.multibody.root = RootMobility::kFloating;
   TreeMultibody tree(robot, options);
@@ -98,24 +91,9 @@ TEST(TreeMultibodyTest, FreeBodyFallsAndTurnsAsEulersEquationsSay) {
 
 // A geared rotor adds N^2 J to the joint it drives when the housing is still.
 TEST(TreeMultibodyTest, RotorInertiaIsReflectedThroughTheGear) {
-  const std::string arm = R"(
-  <link name="arm">
-    <inertial><origin xyz="0 0 -0.5"/><mass value="1.0"/>
-      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.01"/></inertial>
-  </link>
-  <joint name="pivot" type="continuous"><parent link="base"/><child link="arm"/>
-    <axis xyz="0 1 0"/></joint>
-  <actuator name="pivot_motor" joint="pivot" gear_ratio="50" rotor_inertia="1e-3"
-            motor_torque_limit="5"/>
-  </robot>)";
-  const RobotDescription robot =
-      ParseRobotDescription(R"(<robot name="arm"><link name="base"/>)" + arm, "arm.urdf");
+  const RobotDescription robot = testing::GearedArm();
   // The same arm on a base of its own mass, which can then move.
-  const RobotDescription on_a_cart = ParseRobotDescription(
-      R"(<robot name="arm"><link name="base"><inertial><mass value="3"/>
-      <inertia ixx="0.2" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.2"/></inertial></link>)" +
-          arm,
-      "arm_on_a_cart.urdf");
+  const RobotDescription on_a_cart = testing::GearedArm(/*massive_base=*/true);
   TreeMultibodyOptions no_rotor;
   no_rotor.multibody.rotor_inertia = false;
   // On a welded base the rotor spins on the world; on a base that only
@@ -150,7 +128,7 @@ TEST(TreeMultibodyTest, RotorInertiaIsReflectedThroughTheGear) {
 }
 
 TEST(TreeMultibodyTest, RejectsWhatItCannotRepresent) {
-  const RobotDescription marlo = LoadRobotDescription(kSourceDir + "/models/marlo/marlo.urdf");
+  const RobotDescription& marlo = testing::Marlo();
   TreeMultibodyOptions options;
   options.multibody.root = RootMobility::kFloating;
   options.multibody.loops = LoopClosureModel::kParallelogramCouplers;
