@@ -294,7 +294,6 @@ plants::PlantEngine ReadEngine(const Reader& reader, const YAML::Node& node,
   if (name == "simbody") return plants::PlantEngine::kSimbody;
   if (name == "joint_space") return plants::PlantEngine::kJointSpace;
   reader.Fail(path, node, "expected simbody or joint_space, found \"" + name + "\"");
-  return plants::PlantEngine::kSimbody;
 }
 
 void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* scenario) {

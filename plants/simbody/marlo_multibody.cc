@@ -172,7 +172,8 @@ void MarloMultibody::Impl::Build() {
       const Actuator& a = robot.actuator(slots[m].actuator);
       gear[m] = a.gear_ratio;
       torque_limit[m] = a.motor_torque_limit;
-      motor_mobile[m] = !(options.planar && m % 3 == 2);  // planar: hips welded
+      const bool hip = m == systems::kRightHip || m == systems::kLeftHip;
+      motor_mobile[m] = !(options.planar && hip);  // the planar plant welds the hips
     }
     return;
   }
@@ -468,14 +469,15 @@ void MarloMultibody::Advance(double dt, const std::array<double, kNumMotors>& mo
                                   "] must be finite, found " + std::to_string(push_force[i]));
   }
 
+  // Saturated at each motor's limit (motor side), then geared (joint side).
+  std::array<double, kNumMotors> joint_torque{};
+  for (int k = 0; k < kNumMotors; ++k) {
+    const double limit = d.torque_limit[k];
+    const double tau = limit > 0 ? std::clamp(motor_torque[k], -limit, limit) : motor_torque[k];
+    d.applied_torque[k] = d.motor_mobile[k] ? tau : 0.0;
+    joint_torque[k] = d.applied_torque[k] * d.gear[k];
+  }
   if (d.joint_space) {
-    std::array<double, kNumMotors> joint_torque{};
-    for (int k = 0; k < kNumMotors; ++k) {
-      const double limit = d.torque_limit[k];
-      const double tau = limit > 0 ? std::clamp(motor_torque[k], -limit, limit) : motor_torque[k];
-      d.applied_torque[k] = d.motor_mobile[k] ? tau : 0.0;
-      joint_torque[k] = d.applied_torque[k] * d.gear[k];
-    }
     const long steps_before = d.joint_space->steps();
     d.joint_space->Advance(dt, joint_torque, push_force);
     d.stats.advances += 1;
@@ -489,12 +491,8 @@ void MarloMultibody::Advance(double dt, const std::array<double, kNumMotors>& mo
   m.system.realize(s, SimTK::Stage::Velocity);
   if (d.contact) d.contact->UpdateAnchors(s);
   d.mobility_forces = 0.0;
-  for (int k = 0; k < kNumMotors; ++k) {
-    const double limit = d.torque_limit[k];
-    const double tau = limit > 0 ? std::clamp(motor_torque[k], -limit, limit) : motor_torque[k];
-    d.applied_torque[k] = d.motor_mobile[k] ? tau : 0.0;
-    if (d.motor_mobile[k]) d.mobility_forces[d.motor_u[k]] = tau * d.gear[k];
-  }
+  for (int k = 0; k < kNumMotors; ++k)
+    if (d.motor_mobile[k]) d.mobility_forces[d.motor_u[k]] = joint_torque[k];
   m.applied.setAllMobilityForces(s, d.mobility_forces);
   const SimTK::MobilizedBody& torso = m.matter.getMobilizedBody(d.torso);
   m.applied.setOneBodyForce(s, torso, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));

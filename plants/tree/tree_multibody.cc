@@ -77,7 +77,7 @@ void TreeMultibody::Build(const RobotDescription& robot) {
 
   // The root.
   floating_ = o.root == RootMobility::kFloating;
-  sagittal_ = o.root == RootMobility::kSagittalPlanar;
+  const bool sagittal = o.root == RootMobility::kSagittalPlanar;
   const bool fixed_orientation = options_.root_orientation_fixed && !welded;
   std::map<std::string, int> body_of_owner;
   auto add_body = [&](Body b) {
@@ -118,7 +118,7 @@ void TreeMultibody::Build(const RobotDescription& robot) {
         b.tree_index = tree_count++;
         parent = add_body(b);
       }
-      if (sagittal_ && !fixed_orientation) {
+      if (sagittal && !fixed_orientation) {
         Body b;
         b.parent = parent;
         b.kind = Kind::kRevolute;
@@ -285,7 +285,6 @@ void TreeMultibody::SetFixedRootOrientation(const Eigen::Matrix3d& world_from_ro
   if (!options_.root_orientation_fixed || root_body_ < 0)
     throw std::logic_error(
         "TreeMultibody::SetFixedRootOrientation: the root's orientation is free");
-  fixed_root_orientation_ = world_from_root;
   q_last_.resize(0);  // the kinematics change with it
   mass_valid_ = false;
   // The root link rides on the chain's last slide, which is along world z:

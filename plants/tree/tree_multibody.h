@@ -181,11 +181,9 @@ class TreeMultibody {
   std::vector<std::pair<std::string, int>> coordinate_;  // joint name -> index in u (joints part)
   double total_mass_ = 0;
   bool floating_ = false;
-  bool sagittal_ = false;
   int root_nq_ = 0, root_nu_ = 0;
   int nq_ = 0, nu_ = 0, nt_ = 0;
   int root_body_ = -1;  // the body of the root link (-1 when welded)
-  Eigen::Matrix3d fixed_root_orientation_ = Eigen::Matrix3d::Identity();
   // Tree velocities = T * (u with the floating root in body axes). Rows of
   // rotors carry their gear ratio; q's joints map with the same rows.
   Eigen::MatrixXd T_;
