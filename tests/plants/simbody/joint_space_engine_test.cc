@@ -124,6 +124,46 @@ TEST_P(JointSpaceEngineTest, AgreesWithSimbodyOnEveryTerrain) {
   }
 }
 
+// The joint stops, on an independent coordinate (a hip) and on a dependent
+// one (the four-bar hinge, q_B - q_A, closed by the loop): the same law on
+// both engines, in flight so that only the stops act.
+TEST_P(JointSpaceEngineTest, JointStopsAgreeWithSimbody) {
+  const bool planar = GetParam();
+  MarloPlantOptions a = Options(planar, PlantEngine::kSimbody);
+  MarloPlantOptions b = Options(planar, PlantEngine::kJointSpace);
+  a.contact_enabled = b.contact_enabled = false;
+  MarloMultibody simbody(Marlo(), Terrain::Flat(), a);
+  MarloMultibody joint(Marlo(), Terrain::Flat(), b);
+  MarloPose pose = simbody.StandingPose(0.9);
+  // Right knee at 0.5 rad, closing towards its 0.445 rad stop; right hip at
+  // 0.1 rad, opening towards its 0.13 rad stop.
+  pose.motor_angle[systems::kRightMotorA] = -0.25;
+  pose.motor_angle[systems::kRightMotorB] = 0.25;
+  pose.motor_rate[systems::kRightMotorA] = 1.0;
+  pose.motor_rate[systems::kRightMotorB] = -1.0;
+  if (!planar) {
+    pose.motor_angle[systems::kRightHip] = 0.1;
+    pose.motor_rate[systems::kRightHip] = 1.0;
+  }
+  simbody.SetPose(pose);
+  joint.SetPose(pose);
+  double deepest_knee = 1, widest_hip = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Torques tau = {2, -2, planar ? 0.0 : 2.0, 0, 0, 0};
+    simbody.Advance(1e-3, tau);
+    joint.Advance(1e-3, tau);
+    const MarloGroundTruth g = joint.GroundTruth();
+    deepest_knee = std::min(deepest_knee, g.pose.motor_angle[systems::kRightMotorB] -
+                                              g.pose.motor_angle[systems::kRightMotorA]);
+    widest_hip = std::max(widest_hip, g.pose.motor_angle[systems::kRightHip]);
+  }
+  EXPECT_LT(deepest_knee, 0.445);  // into the knee's stop
+  if (!planar) {
+    EXPECT_GT(widest_hip, 0.13);  // and the hip's
+  }
+  ExpectSameTruth(simbody.GroundTruth(), joint.GroundTruth(), 1e-10, "after 0.2 s at the stops");
+}
+
 // Without a push: Simbody's DiscreteForces turn a force at a body point
 // into a force and a world torque when it is set, so over a period its arm
 // stays that of the period's start, while this engine applies the push at the
