@@ -1,7 +1,9 @@
 #pragma once
 // MarloMultibody: the simulated MARLO, 3D or planar, on a terrain. The engine
 // behind the MarloPlant block; usable on its own (tests, benchmarks, the
-// robot emulator). Simbody stays behind a pimpl.
+// robot emulator). It computes the plant on MarloPlantOptions::engine's
+// dynamics: the joint-space engine (plants/tree, default) or Simbody, behind
+// a pimpl either way; both agree to rounding (docs/plant.md).
 //
 //   MarloMultibody robot(description, terrain, options);
 //   robot.SetPose(MarloMultibody::StandingPose(robot, 0.9));
@@ -68,9 +70,9 @@ struct MarloGroundTruth {
   double total_mass = 0;
 };
 
-// A copyable value with the whole simulation state (the Simbody state, the
-// contact anchors, the message counter): what a Context holds as abstract
-// state. Copies are deep.
+// A copyable value with the whole simulation state (the engine's state with
+// the contact anchors and held inputs, the message counter): what a Context
+// holds as abstract state. Copies are deep.
 class MarloPlantState {
  public:
   MarloPlantState();

@@ -5,7 +5,7 @@
 //                    +----------------------------+
 //   motor_torque --->|                            |---> sensors       (MarloSensorMessage)
 //   (6, motor side)  |         MarloPlant         |
-//   external_force ->|  Simbody, one period per   |---> ground_truth  (MarloGroundTruth)
+//   external_force ->|  engine, one period per    |---> ground_truth  (MarloGroundTruth)
 //   (3, world, N;    |  update, inputs held       |
 //    optional)       +----------------------------+
 //
@@ -18,19 +18,22 @@
 //   forces, energy, loop closure error, centre of mass (abstract value).
 //
 // Timing: a periodic unrestricted update every `period`, first at t = period.
-// The update at t_k advances Simbody from t_k - period to t_k with the inputs
+// The update at t_k advances the engine from t_k - period to t_k with the inputs
 // it reads at t_k (held: a zero-order hold), so after the updates of an
 // instant the outputs show the state at the context's time. A controller's
 // discrete update at t_k (which the simulator runs after the unrestricted
 // ones) therefore sees the plant at t_k, and its output is applied over
 // [t_k, t_{k+1}]. Neither output depends on the inputs at the same instant.
 //
-// State: the whole Simbody state is the context's abstract state 0 (a
+// The engine is MarloPlantOptions::engine's: the joint-space dynamics
+// (default) or Simbody; both compute the same plant (docs/plant.md).
+//
+// State: the whole engine state is the context's abstract state 0 (a
 // MarloPlantState), and abstract state 1 keeps the outputs computed from it;
 // the System stays const. Each context lazily gets its own
-// Simbody engine as scratch, which reloads the context's state only when it
+// engine as scratch, which reloads the context's state only when it
 // does not already hold it (after a context copy, a reset, a replay), so the
-// usual step costs one Simbody advance plus one state copy.
+// usual step costs one engine advance plus one state copy.
 
 #include <memory>
 
