@@ -387,21 +387,26 @@ int WriteResultsReport(const ResultsReportOptions& options) {
       {"unified_nn", ""},
       {"transition_nn", "speed_li"},
       {"unified_nn", "terrain_bili"}};
+  // A planar run at 0.5 m/s with one push (force along x, N) from `start`.
+  const auto push_yaml = [&](const std::string& name, const std::string& fallback, double force,
+                             double start) {
+    std::ostringstream yaml;
+    yaml << "description: push " << force << " N with " << name
+         << (fallback.empty() ? "" : "+" + fallback) << "\nplant: planar\nduration: " << push_run
+         << "\nterrain_file: terrains/flat.yaml\nspeed: 0.5\npushes:\n  - {start: " << start
+         << ", duration: " << push_duration << ", force: [" << force
+         << ", 0, 0]}\npolicy: " << policy(name).string() << "\n";
+    if (!fallback.empty()) yaml << "fallback_policy: " << policy(fallback).string() << "\n";
+    return yaml.str();
+  };
   for (const auto& [name, fallback] : push_policies) {
     if (policy(name).empty() || (!fallback.empty() && policy(fallback).empty())) continue;
     const std::string run = name + (fallback.empty() ? "" : "+" + fallback);
     for (double force : {200.0, -200.0}) {
-      std::ostringstream yaml;
-      yaml << "description: push " << force << " N with " << run
-           << "\nplant: planar\nduration: " << push_run
-           << "\nterrain_file: terrains/flat.yaml\nspeed: 0.5\npushes:\n  - {start: " << push_start
-           << ", duration: " << push_duration << ", force: [" << force
-           << ", 0, 0]}\npolicy: " << policy(name).string() << "\n";
-      if (!fallback.empty()) yaml << "fallback_policy: " << policy(fallback).string() << "\n";
       const std::string label = run + (force > 0 ? " forward" : " backward");
       const std::string folder = name + (fallback.empty() ? "" : "_fallback_" + fallback);
       pushes.push_back(
-          Simulate(label, yaml.str(), models,
+          Simulate(label, push_yaml(name, fallback, force, push_start), models,
                    work / ("push_" + folder + (force > 0 ? "_forward" : "_backward"))));
       recoveries.push_back(PushRecovery(pushes.back(), push_start + push_duration, 0.1));
     }
@@ -428,6 +433,54 @@ int WriteResultsReport(const ResultsReportOptions& options) {
                     "200 N, 0.35 s push at 0.5 m/s", false)
             .empty()) {
       md << "\n![pushes](images/results_push.png)\n";
+    }
+  }
+  md << "\n";
+
+  // The push envelope: how large a push each policy survives wherever in a
+  // step it comes (start times spread over about one step, 0.35 s).
+  std::printf("push envelope\n");
+  const std::vector<double> envelope_forces =
+      options.quick ? std::vector<double>{200, 300}
+                    : std::vector<double>{150, 200, 250, 300, 350, 400, 500};
+  const std::vector<double> envelope_phases =
+      options.quick ? std::vector<double>{0.0} : std::vector<double>{0.0, 0.09, 0.18, 0.27};
+  const std::vector<std::pair<std::string, std::string>> envelope_policies = {
+      {"speed_li", ""}, {"transition_nn", "speed_li"}, {"unified_nn", "terrain_bili"}};
+  md << "### The push envelope\n\n"
+     << "Pushes of " << push_duration << " s at 0.5 m/s starting at " << envelope_phases.size()
+     << " times spread over one step (" << push_start << " s + "
+     << Fixed(envelope_phases.front(), 2) << " to " << Fixed(envelope_phases.back(), 2)
+     << " s): how many of those starts each force survives (" << Fixed(push_run, 0)
+     << " s runs, the fall monitor's verdict); the largest force survived from every start. "
+        "Forces grow until none survives.\n\n"
+     << "| run | direction | largest survived from every start (N) | survived starts per force |\n"
+     << "|---|---|---|---|\n";
+  for (const auto& [name, fallback] : envelope_policies) {
+    if (policy(name).empty() || (!fallback.empty() && policy(fallback).empty())) continue;
+    const std::string run = name + (fallback.empty() ? "" : "+" + fallback);
+    for (const double sign : {1.0, -1.0}) {
+      double largest = 0;
+      std::ostringstream counts;
+      for (const double force : envelope_forces) {
+        int survived = 0;
+        for (const double phase : envelope_phases) {
+          const std::string folder = "envelope_" + name + (fallback.empty() ? "" : "_" + fallback) +
+                                     "_" + std::to_string(static_cast<int>(sign * force)) + "_" +
+                                     std::to_string(static_cast<int>(std::lround(phase * 100)));
+          const Run r = Simulate(run + " " + Fixed(sign * force, 0) + " N +" + Fixed(phase, 2),
+                                 push_yaml(name, fallback, sign * force, push_start + phase),
+                                 models, work / folder);
+          survived += r.result.summary.fell ? 0 : 1;
+        }
+        counts << (counts.tellp() > 0 ? ", " : "") << Fixed(force, 0) << ": " << survived << "/"
+               << envelope_phases.size();
+        if (survived == static_cast<int>(envelope_phases.size()) && force > largest)
+          largest = force;
+        if (survived == 0) break;
+      }
+      md << "| " << run << " | " << (sign > 0 ? "forward" : "backward") << " | "
+         << (largest > 0 ? Fixed(largest, 0) : "none") << " | " << counts.str() << " |\n";
     }
   }
   md << "\n";

@@ -27,12 +27,14 @@ TEST(ResultsReportTest, QuickReportWritesEverySection) {
   std::stringstream text;
   text << in.rdbuf();
   const std::string page = text.str();
-  for (const char* section : {"## 1. Fit on the testing set", "## 2. Speed tracking",
-                              "## 3. A 200 N push", "## 4. +-10 deg slopes"}) {
+  for (const char* section :
+       {"## 1. Fit on the testing set", "## 2. Speed tracking", "## 3. A 200 N push",
+        "### The push envelope", "## 4. +-10 deg slopes"}) {
     EXPECT_THAT(page, HasSubstr(section));
   }
-  for (const char* row : {"| speed_nn |", "| speed_svr |", "| terrain_bili forward |",
-                          "| terrain_bili slope_up10 |"}) {
+  for (const char* row :
+       {"| speed_nn |", "| speed_svr |", "| terrain_bili forward |", "| terrain_bili slope_up10 |",
+        "| speed_li | forward |", "| transition_nn+speed_li | backward |"}) {
     EXPECT_THAT(page, HasSubstr(row));
   }
   EXPECT_TRUE(fs::exists(dir / "work/tracking_speed_li/summary.json"));
