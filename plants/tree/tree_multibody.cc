@@ -158,10 +158,8 @@ void TreeMultibody::Build(const RobotDescription& robot) {
     const bool ranged =
         (joint.type == Joint::Type::kRevolute || joint.type == Joint::Type::kPrismatic) &&
         joint.lower < joint.upper && o.joint_limits;
-    if (ranged || joint.damping > 0) {
+    if (ranged || joint.damping > 0)
       limits_.push_back({joint.lower, joint.upper, ranged, joint.damping, b.tree_index});
-      b.limit_joint = static_cast<int>(limits_.size()) - 1;
-    }
     const int index = add_body(b);
     body_of_owner[joint.child] = index;
     body_of_joint[joint.name] = index;
@@ -223,9 +221,6 @@ void TreeMultibody::Build(const RobotDescription& robot) {
     for (const auto& [col, coef] : T_rows_[joint_row])
       T_rows_[bodies_[rotor_of[i].first].tree_index].push_back({col, coef * rotor_of[i].second});
   }
-  T_ = Eigen::MatrixXd::Zero(nt_, nu_);
-  for (int row = 0; row < nt_; ++row)
-    for (const auto& [col, coef] : T_rows_[row]) T_(row, col) += coef;
 
   cache_.assign(bodies_.size(), Cache{});
   qt_ = Eigen::VectorXd::Zero(nt_);

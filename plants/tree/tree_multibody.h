@@ -141,9 +141,8 @@ class TreeMultibody {
     double mass = 0;
     Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // m c, body frame
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about the body origin
-    int tree_index = 0;    // its velocity in the tree vector (floating: first of 6)
-    bool rotor = false;    // its angle plays no role (it is round): held at zero
-    int limit_joint = -1;  // index into limits_, or -1
+    int tree_index = 0;  // its velocity in the tree vector (floating: first of 6)
+    bool rotor = false;  // its angle plays no role (it is round): held at zero
   };
   struct Spatial {
     Eigen::Vector3d w = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
@@ -184,10 +183,10 @@ class TreeMultibody {
   int root_nq_ = 0, root_nu_ = 0;
   int nq_ = 0, nu_ = 0, nt_ = 0;
   int root_body_ = -1;  // the body of the root link (-1 when welded)
-  // Tree velocities = T * (u with the floating root in body axes). Rows of
-  // rotors carry their gear ratio; q's joints map with the same rows.
-  Eigen::MatrixXd T_;
-  std::vector<std::vector<std::pair<int, double>>> T_rows_;  // sparse rows of T_
+  // Tree velocities = T * (u with the floating root in body axes), T's
+  // sparse rows: (column, coefficient). Rows of rotors carry their gear
+  // ratio; q's joints map with the same rows.
+  std::vector<std::vector<std::pair<int, double>>> T_rows_;
 
   // Working storage.
   std::vector<Cache> cache_;
