@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -162,6 +163,22 @@ TEST_P(JointSpaceEngineTest, JointStopsAgreeWithSimbody) {
     EXPECT_GT(widest_hip, 0.13);  // and the hip's
   }
   ExpectSameTruth(simbody.GroundTruth(), joint.GroundTruth(), 1e-10, "after 0.2 s at the stops");
+}
+
+// A state that overflows is an error naming the time, not NaN passed on to
+// the sensors.
+TEST(JointSpaceEngineErrorsTest, ANonFiniteStateIsAnError) {
+  MarloMultibody robot(Marlo(), Terrain::Flat(), Options(false, PlantEngine::kJointSpace));
+  MarloPose pose = robot.StandingPose(0.9);
+  pose.torso_angular_velocity = {1e160, 0, 0};  // finite, but its square is not
+  robot.SetPose(pose);
+  try {
+    robot.Advance(1e-3, Torques{});
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(std::string(e.what()),
+                ::testing::HasSubstr("the joint-space engine's state became non-finite at t = "));
+  }
 }
 
 // Without a push: Simbody's DiscreteForces turn a force at a body point
