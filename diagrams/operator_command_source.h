@@ -1,6 +1,6 @@
 #pragma once
-// OperatorCommandSource: a scripted operator, the commanded speed held
-// piecewise constant over time.
+// OperatorCommandSource: a scripted operator, the commanded speed and
+// heading held piecewise constant over time.
 //
 //   +-----------------------+
 //   | OperatorCommandSource | ---> command (OperatorCommand)
@@ -21,9 +21,11 @@ class OperatorCommandSource final : public systems::LeafSystem {
   explicit OperatorCommandSource(const std::vector<SpeedSegment>& profile,
                                  std::string name = "operator");
   double SpeedAt(double t) const;
+  double HeadingAt(double t) const;
 
  private:
-  std::vector<double> starts_, speeds_;
+  std::size_t SegmentAt(double t) const;
+  std::vector<double> starts_, speeds_, headings_;
 };
 
 }  // namespace marlo::diagrams

@@ -51,6 +51,9 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   tracker_config.leg_torque_limit = model->motor_torque_limit();
   tracker_config.foot_placement_gain = config.foot_placement_gain;
   tracker_config.foot_placement_max_offset = config.foot_placement_max_offset;
+  tracker_config.heading_gain = config.planar ? 0.0 : config.heading_gain;
+  tracker_config.heading_max_offset = config.heading_max_offset;
+  tracker_config.heading_speed_gate = config.heading_speed_gate;
   tracker_config.swing_extension_rate = config.swing_extension_rate;
   tracker_config.swing_retraction_rate = config.swing_retraction_rate;
   tracker_config.swing_retraction_max = config.swing_retraction_max;

@@ -50,6 +50,13 @@ struct WalkingControllerConfig {
   // (docs/walking-controller.md).
   double foot_placement_gain = 0.6;
   double foot_placement_max_offset = 0.3;  // rad, the correction's bound
+  // HzdTracker, 3D only: heading feedback through the sagittal foot
+  // placement (hzd_tracker.h), rad of swing-leg angle per rad of heading
+  // error, within +-heading_max_offset rad; 0 is the paper's controller
+  // (no heading control). The planar controller has none.
+  double heading_gain = 0.5;
+  double heading_max_offset = 0.1;
+  double heading_speed_gate = 0.5;  // m/s
   // HzdTracker: the swing knee opens at this rate past T until touchdown (rad/s).
   double swing_extension_rate = 4.0;
   // ... and the swing leg turns backward at this rate past T (rad/s), by at

@@ -15,9 +15,9 @@ std::vector<std::string> WalkingLogColumns() {
   for (const char* prefix : {"q_", "dq_", "tau_"}) {
     for (auto name : systems::kMotorNames) columns.push_back(prefix + std::string(name));
   }
-  for (const char* name :
-       {"theta", "dtheta", "phase", "stance", "step", "v_cmd", "v_measured", "v_hip", "push_x",
-        "push_y", "push_z", "terrain_under_torso", "policy_clamped", "policy_fallback"}) {
+  for (const char* name : {"theta", "dtheta", "phase", "stance", "step", "v_cmd", "v_measured",
+                           "v_hip", "push_x", "push_y", "push_z", "terrain_under_torso",
+                           "policy_clamped", "policy_fallback", "heading_cmd", "yaw"}) {
     columns.push_back(name);
   }
   return columns;
@@ -79,6 +79,8 @@ void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd*
                                         : nullptr;
   (*row)[i++] = supervisor ? static_cast<double>(supervisor->policy_clamped) : nan;
   (*row)[i++] = supervisor ? static_cast<double>(supervisor->policy_fallback) : nan;
+  (*row)[i++] = command.target_heading;
+  (*row)[i++] = state.torso_yaw;
 }
 
 }  // namespace marlo::diagrams

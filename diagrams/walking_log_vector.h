@@ -19,7 +19,8 @@
 // supervisor_status (SupervisorStatus, optional; without it NaN) gives
 // policy_clamped (1: a feature of the step was outside the policy's trained
 // range) and policy_fallback (1: the fallback policy chose the step's gait),
-// as the supervisor latched them with the step's alpha.
+// as the supervisor latched them with the step's alpha. heading_cmd is the
+// operator's target heading and yaw the estimator's torso yaw (rad).
 
 #include <memory>
 

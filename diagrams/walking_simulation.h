@@ -27,9 +27,11 @@
 namespace marlo::diagrams {
 
 // The commanded speed is held piecewise constant: `speed` from `start` on.
+// The heading likewise (3D; the torso's yaw to hold, 0 where it starts).
 struct SpeedSegment {
-  double start = 0;  // s
-  double speed = 0;  // m/s
+  double start = 0;    // s
+  double speed = 0;    // m/s
+  double heading = 0;  // rad
 };
 
 // A force on the torso's centre of mass: `force` (world frame, N) from

@@ -48,6 +48,11 @@ class Columns {
 
 }  // namespace
 
+double YawOf(const Eigen::Quaterniond& orientation) {
+  const Eigen::Matrix3d r = orientation.normalized().toRotationMatrix();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
 TorsoTilt TiltOf(const Eigen::Quaterniond& orientation) {
   const Eigen::Matrix3d r = orientation.normalized().toRotationMatrix();
   TorsoTilt tilt;
@@ -106,6 +111,7 @@ RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::st
     segment.end = i + 1 < speed_profile.size() ? speed_profile[i + 1].start : info.end_time;
     segment.end = std::max(segment.start, std::min(segment.end, info.end_time));
     segment.commanded_speed = speed_profile[i].speed;
+    segment.commanded_heading_deg = speed_profile[i].heading * kRadToDeg;
     segment.counted_from = segment.start + options.settle_time;
     summary.segments.push_back(segment);
   }
@@ -139,10 +145,13 @@ RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::st
     const double height = v[base_z] - v[terrain];
     const Eigen::Quaterniond orientation(v[qw], v[qx], v[qy], v[qz]);
     summary.min_torso_height_m = std::min(summary.min_torso_height_m, height);
+    double heading_deg = std::numeric_limits<double>::quiet_NaN();
     if (orientation.coeffs().allFinite() && orientation.norm() > 0) {
       const TorsoTilt tilt = TiltOf(orientation);
       summary.max_tilt_deg =
           std::max({summary.max_tilt_deg, std::abs(tilt.pitch_deg), std::abs(tilt.roll_deg)});
+      heading_deg = YawOf(orientation) * kRadToDeg;
+      summary.final_heading_deg = heading_deg;
     }
     if (!summary.fell) {
       if (auto fall = DetectFall(height, orientation, options.fall)) {
@@ -162,6 +171,14 @@ RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::st
     for (std::size_t s = summary.segments.size(); s-- > 0;) {
       SegmentSummary& segment = summary.segments[s];
       if (t < segment.start) continue;
+      const double heading_error =
+          std::abs(std::remainder(heading_deg - segment.commanded_heading_deg, 360.0));
+      if (std::isfinite(heading_error)) {
+        summary.max_heading_error_deg = std::max(summary.max_heading_error_deg, heading_error);
+        if (t >= segment.counted_from) {
+          segment.max_heading_error_deg = std::max(segment.max_heading_error_deg, heading_error);
+        }
+      }
       if (t >= segment.counted_from && std::isfinite(v[v_measured])) {
         const double error = v[v_measured] - segment.commanded_speed;
         ++segment.samples;
@@ -207,7 +224,9 @@ std::string SummaryToJson(const RunSummary& summary, int indent) {
                         {"samples", segment.samples},
                         {"mean_error_mps", segment.mean_error_mps},
                         {"rmse_mps", segment.rmse_mps},
-                        {"max_abs_error_mps", segment.max_abs_error_mps}});
+                        {"max_abs_error_mps", segment.max_abs_error_mps},
+                        {"commanded_heading_deg", segment.commanded_heading_deg},
+                        {"max_heading_error_deg", segment.max_heading_error_deg}});
   }
   // The fields first, then the details.
   nlohmann::ordered_json json = {
@@ -226,6 +245,8 @@ std::string SummaryToJson(const RunSummary& summary, int indent) {
       {"lateral_drift_m", summary.lateral_drift_m},
       {"min_torso_height_m", summary.min_torso_height_m},
       {"max_tilt_deg", summary.max_tilt_deg},
+      {"max_heading_error_deg", summary.max_heading_error_deg},
+      {"final_heading_deg", summary.final_heading_deg},
       {"max_push_force_n", summary.max_push_force_n},
       {"log_samples", summary.log_samples},
       {"stopped_by_monitor", summary.stopped_by_monitor},

@@ -39,6 +39,8 @@ struct TorsoTilt {
   double roll_deg = 0;
 };
 TorsoTilt TiltOf(const Eigen::Quaterniond& orientation);
+// Heading (yaw about world z, the Z-Y-X decomposition's first angle), rad.
+double YawOf(const Eigen::Quaterniond& orientation);
 
 // nullopt when upright; else why the robot counts as fallen, with numbers.
 std::optional<std::string> DetectFall(double torso_height_above_terrain,
@@ -69,6 +71,9 @@ struct SegmentSummary {
   double mean_error_mps = 0;   // mean of v_measured - v_cmd over the counted samples
   double rmse_mps = 0;
   double max_abs_error_mps = 0;
+  double commanded_heading_deg = 0;
+  // Largest |torso yaw - commanded heading| over the counted samples (deg).
+  double max_heading_error_deg = 0;
 };
 
 struct RunSummary {
@@ -87,6 +92,10 @@ struct RunSummary {
   double max_motor_torque_nm = 0;  // largest |tau| of any motor, motor side
   double min_torso_height_m = 0;   // above the terrain under the torso
   double max_tilt_deg = 0;         // largest |pitch| or |roll|
+  // Largest |torso yaw - commanded heading| over the whole run, and the
+  // torso's yaw at its end (deg; ground truth, wrapped to +-180).
+  double max_heading_error_deg = 0;
+  double final_heading_deg = 0;
   double max_push_force_n = 0;
   double realtime_factor = 0;
   double wall_time_s = 0;

@@ -160,7 +160,7 @@ std::vector<diagrams::SpeedSegment> ReadSpeedProfile(const Reader& reader, const
     const YAML::Node item = list[i];
     const std::string at = path + "[" + std::to_string(i) + "]";
     reader.RequireMap(item, at);
-    reader.CheckKeys(item, at, {"start", "speed"});
+    reader.CheckKeys(item, at, {"start", "speed", "heading_deg"});
     for (const char* key : {"start", "speed"}) {
       if (!item[key]) reader.Fail(at, item, std::string("missing key '") + key + "'");
     }
@@ -168,6 +168,10 @@ std::vector<diagrams::SpeedSegment> ReadSpeedProfile(const Reader& reader, const
     segment.start = reader.Range(item["start"], at + ".start", 0, kMaxScenarioDuration, "s");
     segment.speed =
         reader.Range(item["speed"], at + ".speed", -kMaxScenarioSpeed, kMaxScenarioSpeed, "m/s");
+    if (item["heading_deg"]) {
+      segment.heading =
+          reader.Range(item["heading_deg"], at + ".heading_deg", -3600, 3600, "deg") * M_PI / 180;
+    }
     if (i == 0 && segment.start != 0) {
       reader.Fail(at + ".start", item["start"],
                   "the profile must start at 0 s, found " + item["start"].Scalar());
@@ -303,7 +307,8 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
                    {"speed_regulation_gain", "max_speedup", "max_slowdown", "foot_placement_gain",
                     "foot_placement_max_offset", "step_foot_placement_gain", "swing_extension_rate",
                     "swing_retraction_rate", "swing_retraction_max", "lateral_velocity_gain",
-                    "lateral_max_offset", "roll_kp", "roll_kd"});
+                    "lateral_max_offset", "roll_kp", "roll_kd", "heading_gain",
+                    "heading_max_offset", "heading_speed_gate"});
   // Each key optional; the field keeps its default when the key is absent.
   const auto read = [&](const char* key, double lo, double hi, const char* unit, auto& field) {
     if (map[key]) field = reader.Range(map[key], path + "." + key, lo, hi, unit);
@@ -321,6 +326,9 @@ void ReadControllerGains(const Reader& reader, const YAML::Node& map, Scenario* 
   read("roll_kp", 0, 5000, "N m/rad", scenario->roll_kp);
   read("roll_kd", 0, 500, "N m s/rad", scenario->roll_kd);
   read("step_foot_placement_gain", 0, 5, "rad/(m/s)", scenario->step_foot_placement_gain);
+  read("heading_gain", 0, 5, "rad/rad", scenario->heading_gain);
+  read("heading_max_offset", 0, 0.5, "rad", scenario->heading_max_offset);
+  read("heading_speed_gate", 0.01, 1e9, "m/s", scenario->heading_speed_gate);
 }
 
 // Degrees and degrees per second, as the gait specs' perturbations.
@@ -556,6 +564,9 @@ diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scen
   config.controller.initial_step_speed = scenario.initial_gait_speed;
   config.controller.foot_placement_gain = scenario.foot_placement_gain;
   config.controller.foot_placement_max_offset = scenario.foot_placement_max_offset;
+  config.controller.heading_gain = scenario.heading_gain;
+  config.controller.heading_max_offset = scenario.heading_max_offset;
+  config.controller.heading_speed_gate = scenario.heading_speed_gate;
   config.controller.step_foot_placement_gain = scenario.step_foot_placement_gain;
   config.controller.swing_extension_rate = scenario.swing_extension_rate;
   config.controller.swing_retraction_rate = scenario.swing_retraction_rate;

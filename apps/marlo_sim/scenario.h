@@ -68,6 +68,9 @@ struct Scenario {
   double swing_extension_rate = 4.0;       // rad/s of swing knee past T
   double swing_retraction_rate = 2.0;      // rad/s of swing leg past T
   double swing_retraction_max = 0.2;       // rad, the retraction's bound
+  double heading_gain = 0.5;               // rad/rad, 3D heading feedback (0: the paper's, none)
+  double heading_max_offset = 0.1;         // rad
+  double heading_speed_gate = 0.5;  // m/s
   // The 3D robot's lateral foot placement (LateralFootPlacementConfig).
   double lateral_velocity_gain = 0.25;  // m of foot offset per m/s
   double lateral_max_offset = 0.15;     // m

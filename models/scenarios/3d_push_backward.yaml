@@ -1,7 +1,7 @@
-# Acceptance (3D): a 200 N backward push on the torso for 0.35 s while
-# walking at 0.5 m/s, the full 3D plant with the lateral foot-placement
-# controller; no fall. The forward push of the same size still ends in a
-# fall (docs/walking-controller.md).
+# Acceptance (3D, the paper's Exp. 3): a 200 N backward push on the torso for
+# 0.35 s while walking at 0.5 m/s, the full 3D plant with the lateral
+# foot-placement and heading controllers; the acceptance test moves the push
+# over 8 times within a step (docs/walking-controller.md, "The 3D acceptance").
 description: 3D walking at 0.5 m/s, pushed backward with 200 N for 0.35 s
 plant: 3d
 duration: 20

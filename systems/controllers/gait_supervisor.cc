@@ -104,6 +104,7 @@ GaitSupervisor::Memory GaitSupervisor::Decide(const Context& context) const {
         status.policy_fallback = policy.fallback;
       }
     }
+    tracker.heading = command.target_heading;
     tracker.mode = ControllerMode::kWalk;
     status.mode = ControllerMode::kWalk;
     status.reason.clear();

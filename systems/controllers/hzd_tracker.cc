@@ -38,6 +38,15 @@ HzdTracker::HzdTracker(std::shared_ptr<const plants::PlanarRigidModel> model,
         std::to_string(config.swing_retraction_rate) + ", " +
         std::to_string(config.swing_retraction_max));
   }
+  if (!std::isfinite(config.heading_gain) || !(config.heading_max_offset >= 0) ||
+      !(config.heading_speed_gate > 0) || !std::isfinite(config.heading_max_offset)) {
+    throw std::invalid_argument("HzdTracker '" + get_name() +
+                                "': heading_gain must be finite, heading_max_offset finite and "
+                                ">= 0 and heading_speed_gate > 0, got " +
+                                std::to_string(config.heading_gain) + ", " +
+                                std::to_string(config.heading_max_offset) + ", " +
+                                std::to_string(config.heading_speed_gate));
+  }
   if (config.free_joint < 0 || config.free_joint > 4) {
     throw std::invalid_argument("HzdTracker '" + get_name() +
                                 "': free_joint must be in 0..4, got " +
@@ -59,6 +68,20 @@ HzdTracker::HzdTracker(std::shared_ptr<const plants::PlanarRigidModel> model,
                           error_names);
 }
 
+double HzdTracker::HeadingOffset(const ControlState& state, const TrackerCommand& command,
+                                 double speed_error) const {
+  const double s = std::clamp(state.time_in_step / config_.step_duration, 0.0, 1.0);
+  const gait::BezierCoefficients basis = gait::BernsteinBasis(s);
+  const double left_swing = state.stance_leg == kRightLeg ? 1.0 : -1.0;
+  const double error = std::remainder(state.torso_yaw - command.heading, 2 * M_PI);
+  // A positive leg angle swings the foot backward: turning left (error < 0)
+  // wants the left foot further ahead, i.e. a negative offset on left swing.
+  const double offset = std::clamp(left_swing * config_.heading_gain * error,
+                                   -config_.heading_max_offset, config_.heading_max_offset);
+  const double yield = std::max(0.0, 1.0 - std::abs(speed_error) / config_.heading_speed_gate);
+  return yield * offset * (basis[4] + basis[5]);
+}
+
 void HzdTracker::Compute(const ControlState& state, const TrackerCommand& command,
                          Eigen::Matrix<double, 6, 1>* torque, Eigen::Vector4d* error) const {
   torque->setZero();
@@ -78,14 +101,20 @@ void HzdTracker::Compute(const ControlState& state, const TrackerCommand& comman
   gait.alpha = command.alpha;
   gait.step_duration = config_.step_duration;
   gait::JointSample desired = gait.Evaluate(state.time_in_step);
+  double speed_error = 0;  // hip velocity minus the nominal gait's, m/s
+  if (config_.foot_placement_gain != 0 || config_.heading_gain != 0) {
+    speed_error = state.hip_velocity - model_->HipVelocity(desired.q, desired.qdot).x();
+  }
   if (config_.foot_placement_gain != 0) {
-    const Eigen::Vector2d nominal_hip_velocity = model_->HipVelocity(desired.q, desired.qdot);
     const double s = std::clamp(state.time_in_step / config_.step_duration, 0.0, 1.0);
     const gait::BezierCoefficients basis = gait::BernsteinBasis(s);
     const double offset =
-        std::clamp(-config_.foot_placement_gain * (state.hip_velocity - nominal_hip_velocity.x()),
-                   -config_.foot_placement_max_offset, config_.foot_placement_max_offset);
+        std::clamp(-config_.foot_placement_gain * speed_error, -config_.foot_placement_max_offset,
+                   config_.foot_placement_max_offset);
     desired.q[gait::kSwingLegAngle] += offset * (basis[4] + basis[5]);
+  }
+  if (config_.heading_gain != 0) {
+    desired.q[gait::kSwingLegAngle] += HeadingOffset(state, command, speed_error);
   }
   const double late = state.time_in_step - config_.step_duration;
   if (config_.swing_retraction_rate != 0 && late > 0) {

@@ -58,6 +58,20 @@ struct HzdTrackerConfig {
   // smoothly towards touchdown. Clamped to +-max_offset.
   double foot_placement_gain = 0.6;        // rad per m/s
   double foot_placement_max_offset = 0.2;  // rad
+  // Heading (3D): MARLO has no yaw actuator; a step placed further ahead
+  // brakes the robot over that stance foot, and the foot is beside the
+  // centre of mass, so the braking turns the robot towards the foot's side.
+  // The swing leg's desired angle moves by -side x heading_gain x (yaw -
+  // heading), side = +1 for the left swing leg, with the same weight as the
+  // foot placement above, within +-heading_max_offset: the left foot steps
+  // further ahead and the right one shorter when the robot must turn left.
+  // 0 (the planar controller): no heading control.
+  double heading_gain = 0.0;        // rad of swing-leg angle per rad of heading error
+  double heading_max_offset = 0.1;  // rad
+  // The heading yields to the speed: its offset fades out linearly as the
+  // hip's speed error |v_hip - v_hip^d| grows to this (m/s), so after a push
+  // the whole foot placement goes to catching the robot. Infinity: never.
+  double heading_speed_gate = std::numeric_limits<double>::infinity();
   // Past T the Bezier is held, as in time-phase HZD controllers; a swing
   // foot that has not touched down by then (a late step: the foot placed
   // further out, or the robot slower than the gait) waits in the air. With a
@@ -89,6 +103,9 @@ class HzdTracker final : public LeafSystem {
   // The law itself (also used by tests): motor torques (6) and output error.
   void Compute(const ControlState& state, const TrackerCommand& command,
                Eigen::Matrix<double, 6, 1>* torque, Eigen::Vector4d* error) const;
+  // The heading feedback's change of the swing leg's desired angle (rad).
+  double HeadingOffset(const ControlState& state, const TrackerCommand& command,
+                       double speed_error) const;
   // The enforced coordinates, in order (every index of q but free_joint).
   const std::array<int, 4>& enforced() const { return enforced_; }
 

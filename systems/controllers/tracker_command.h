@@ -14,6 +14,7 @@ enum class ControllerMode {
 struct TrackerCommand {
   ControllerMode mode = ControllerMode::kDamping;
   long step_index = -1;  // the step `alpha` belongs to
+  double heading = 0;    // rad, the torso yaw to steer towards (OperatorCommand::target_heading)
   Eigen::Matrix<double, 30, 1> alpha = Eigen::Matrix<double, 30, 1>::Zero();  // gait/bezier.h order
 };
 

@@ -30,8 +30,10 @@ struct ControlState {
   PlanarCoordinates dq = PlanarCoordinates::Zero();
   std::array<double, kNumMotors> motor_position{};  // rad, joint side (MotorIndex order)
   std::array<double, kNumMotors> motor_velocity{};  // rad/s
-  double torso_roll = 0, torso_yaw = 0;             // rad (3D); 0 on the planar plant
-  double torso_roll_rate = 0;                       // rad/s
+  // rad (3D; 0 on the planar plant); the yaw counts from the first message's.
+  double torso_roll = 0, torso_yaw = 0;
+  double torso_roll_rate = 0;  // rad/s
+  double torso_yaw_rate = 0;   // rad/s, about the world's vertical (3D; 0 on the planar plant)
 
   // Sagittal foot positions relative to the hip axis (x forward, z up), m.
   Eigen::Vector2d stance_foot = Eigen::Vector2d::Zero();

@@ -124,8 +124,14 @@ void StateEstimator::Update(const Context& context, State* next) const {
   s.motor_position = m.motor_position;
   s.motor_velocity = m.motor_velocity;
   s.torso_roll = roll;
-  s.torso_yaw = yaw;
+  // The heading counts from where the robot stood at the first message, so
+  // a target heading of 0 keeps it walking the way it faced.
+  if (first) memory.yaw_origin = yaw;
+  s.torso_yaw = std::remainder(yaw - memory.yaw_origin, 2 * M_PI);
   s.torso_roll_rate = m.imu_angular_velocity[0];
+  // The IMU's rates are in the torso frame; the heading turns about the world's z.
+  s.torso_yaw_rate = R.row(2).dot(Eigen::Vector3d(
+      m.imu_angular_velocity[0], m.imu_angular_velocity[1], m.imu_angular_velocity[2]));
   if (first) {
     // The first message starts the first step: its features are the state now.
     memory.step_start_hip_x = -s.stance_foot.x();

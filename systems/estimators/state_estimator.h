@@ -80,6 +80,7 @@ class StateEstimator final : public LeafSystem {
     bool seen_message = false;
     std::uint64_t last_sequence = 0;
     double step_start_hip_x = 0;  // hip x relative to the stance foot at step start
+    double yaw_origin = 0;        // rad, the IMU's yaw at the first message (the heading's 0)
     // The last states (q, dq), newest at `history_head`, `history_size` valid.
     std::array<PlanarCoordinates, kMaxPreImpactTicks + 1> history_q{}, history_dq{};
     int history_head = 0, history_size = 0;

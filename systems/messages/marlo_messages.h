@@ -51,6 +51,10 @@ struct MarloSensorMessage {
 struct OperatorCommand {
   double target_speed = 0;  // m/s, forward positive
   bool stop = false;        // true: stop walking and go to the safe mode (joint damping)
+  // rad, the torso yaw to hold, counted from the yaw at the controller's
+  // first sensor message (ControlState::torso_yaw). The 3D controller steers
+  // towards it; the planar one ignores it.
+  double target_heading = 0;
 };
 
 }  // namespace marlo::systems

@@ -40,5 +40,19 @@ TEST(WalkingLogVectorTest, LogsWhetherThePolicyClampedOrFellBack) {
   EXPECT_EQ(row.get_output_port(0).Eval(*context)[fallback], 0.0);
 }
 
+TEST(WalkingLogVectorTest, LogsTheCommandedHeadingAndTheEstimatedYaw) {
+  WalkingLogVector row(std::make_shared<const plants::Terrain>(plants::Terrain::Flat()), 0.35);
+  auto context = row.CreateDefaultContext();
+  systems::ControlState state;
+  state.torso_yaw = -0.2;
+  row.GetInputPort("control_state").FixValue(context.get(), state);
+  row.GetInputPort("motor_torque").FixValue(context.get(), Eigen::VectorXd::Zero(6));
+  systems::OperatorCommand command;
+  command.target_heading = 0.4;
+  row.GetInputPort("command").FixValue(context.get(), command);
+  EXPECT_EQ(row.get_output_port(0).Eval(*context)[Column("heading_cmd")], 0.4);
+  EXPECT_EQ(row.get_output_port(0).Eval(*context)[Column("yaw")], -0.2);
+}
+
 }  // namespace
 }  // namespace marlo::diagrams

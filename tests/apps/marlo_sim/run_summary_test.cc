@@ -321,5 +321,35 @@ TEST(SummarizeRunTest, BadLogsAreErrorsNamingTheColumn) {
   EXPECT_FALSE(empty.fell);
 }
 
+// The heading against a profile's commanded heading: the torso turns from 0
+// to 30 deg over the first 10 s; the command is 0, then 30 deg from 5 s.
+TEST(SummarizeRunTest, HeadingErrorAgainstTheCommand) {
+  SyntheticWalk walk;
+  auto log = walk.Make(
+      20, [](double) { return 0.5; }, [](double) { return 0.5; });
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    const double yaw = std::min(log.times[k] / 10.0, 1.0) * 30.0 * M_PI / 180;
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    Eigen::VectorXd& v = log.values[k];
+    v[walk.at("base_qw")] = q.w();
+    v[walk.at("base_qx")] = q.x();
+    v[walk.at("base_qy")] = q.y();
+    v[walk.at("base_qz")] = q.z();
+  }
+  const RunSummary s =
+      SummarizeRun(log, walk.names(), {{0, 0.5, 0.0}, {5, 0.5, 30.0 * M_PI / 180}}, Finished(20));
+  ASSERT_EQ(s.segments.size(), 2u);
+  EXPECT_NEAR(s.segments[1].commanded_heading_deg, 30.0, 1e-12);
+  // The first segment: up to 15 deg at 5 s (counted 3-5 s: 15 deg); the
+  // second: 15 deg at its start (30 - 15), counted from 8 s: 30 - 24 = 6 deg.
+  EXPECT_NEAR(s.segments[0].max_heading_error_deg, 15.0, 0.01);
+  EXPECT_NEAR(s.segments[1].max_heading_error_deg, 6.0, 0.01);
+  EXPECT_NEAR(s.max_heading_error_deg, 15.0, 0.01);
+  EXPECT_NEAR(s.final_heading_deg, 30.0, 1e-9);
+  const auto json = nlohmann::json::parse(SummaryToJson(s));
+  EXPECT_NEAR(json["max_heading_error_deg"].get<double>(), 15.0, 0.01);
+  EXPECT_NEAR(json["segments"][1]["max_heading_error_deg"].get<double>(), 6.0, 0.01);
+}
+
 }  // namespace
 }  // namespace marlo::sim

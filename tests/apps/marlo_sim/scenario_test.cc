@@ -66,7 +66,7 @@ terrain: {type: slope, angle_deg: 10, start: 1}
 speed_profile:
   - {start: 0, speed: 0}
   - {start: 5, speed: 1.0}
-  - {start: 10, speed: -0.5}
+  - {start: 10, speed: -0.5, heading_deg: 45}
 pushes:
   - {start: 6, duration: 0.35, force: 200, direction: backward}
   - {start: 7, duration: 0.1, force: [10, -20, 5]}
@@ -96,6 +96,8 @@ seed: 42
   ASSERT_EQ(s.speed_profile.size(), 3u);
   EXPECT_DOUBLE_EQ(s.speed_profile[1].start, 5);
   EXPECT_DOUBLE_EQ(s.speed_profile[2].speed, -0.5);
+  EXPECT_DOUBLE_EQ(s.speed_profile[1].heading, 0);
+  EXPECT_DOUBLE_EQ(s.speed_profile[2].heading, M_PI / 4);
   ASSERT_EQ(s.pushes.size(), 3u);
   EXPECT_EQ(s.pushes[0].force, Eigen::Vector3d(-200, 0, 0));
   EXPECT_DOUBLE_EQ(s.pushes[0].duration, 0.35);
@@ -203,6 +205,20 @@ TEST(ScenarioTest, ControllerGains) {
                 .controller.swing_retraction_max,
             0.35);
   ExpectError("controller: {swing_retraction_max: 1.5}\n", "controller.swing_retraction_max", "");
+  // The 3D heading feedback: the scenario's defaults are the controller's.
+  const diagrams::WalkingControllerConfig controller;
+  EXPECT_EQ(defaults.heading_gain, controller.heading_gain);
+  EXPECT_EQ(defaults.heading_max_offset, controller.heading_max_offset);
+  EXPECT_EQ(defaults.heading_speed_gate, controller.heading_speed_gate);
+  const auto heading = ToWalkingSimulationConfig(
+      Parse("controller: {heading_gain: 0, heading_max_offset: 0.2, heading_speed_gate: 1}\n"));
+  EXPECT_EQ(heading.controller.heading_gain, 0);
+  EXPECT_EQ(heading.controller.heading_max_offset, 0.2);
+  EXPECT_EQ(heading.controller.heading_speed_gate, 1);
+  ExpectError("controller: {heading_gain: -1}\n", "controller.heading_gain", "");
+  ExpectError("controller: {heading_speed_gate: 0}\n", "controller.heading_speed_gate", "");
+  ExpectError("speed_profile: [{start: 0, speed: 0.5, heading_deg: .nan}]\n",
+              "speed_profile[0].heading_deg", "");
   const auto limits =
       ToWalkingSimulationConfig(Parse("controller: {max_speedup: 0.3, max_slowdown: 0.6}\n"));
   EXPECT_EQ(limits.controller.max_speedup, 0.3);

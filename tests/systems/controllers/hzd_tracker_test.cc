@@ -187,5 +187,77 @@ TEST(HzdTrackerTest, RejectsBadConfiguration) {
                                                  ::testing::HasSubstr("null rigid model")));
 }
 
+// The heading feedback (3D): the robot turned left of the heading (yaw > 0)
+// steps longer with the right foot and shorter with the left, growing
+// towards touchdown with the foot placement's weight, bounded, and yielding
+// to a large speed error.
+TEST(HzdTrackerTest, HeadingFeedbackMovesTheSwingFootBySide) {
+  HzdTrackerConfig config;
+  config.heading_gain = 0.5;
+  config.heading_max_offset = 0.1;
+  config.heading_speed_gate = 0.5;
+  const HzdTracker tracker(Model(), config);
+  TrackerCommand command = Command();
+  command.heading = 0.0;
+  ControlState state = OnTheGait(command, config.step_duration);  // s = 1: full weight
+  state.torso_yaw = 0.1;
+  state.stance_leg = kRightLeg;  // left swing: its angle grows (foot back), the left step shorter
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, 0.0), 0.05, 1e-12);
+  state.stance_leg = kLeftLeg;  // right swing: the right foot further ahead
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, 0.0), -0.05, 1e-12);
+  // Bounded, and the error wraps: 350 deg of yaw is 10 deg to the right.
+  state.stance_leg = kRightLeg;
+  state.torso_yaw = 1.0;
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, 0.0), 0.1, 1e-12);
+  state.torso_yaw = 2 * M_PI - 0.1;
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, 0.0), -0.05, 1e-12);
+  // Towards the command, not towards 0.
+  command.heading = 0.3;
+  state.torso_yaw = 0.3;
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, 0.0), 0.0, 1e-12);
+  // Half way to the speed gate: half the offset; beyond it none.
+  state.torso_yaw = 0.4;
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, 0.25), 0.025, 1e-12);
+  EXPECT_NEAR(tracker.HeadingOffset(state, command, -0.6), 0.0, 1e-12);
+  // Early in the step the Bernstein weight of the last two coefficients is small.
+  state.time_in_step = 0.1 * config.step_duration;
+  EXPECT_LT(std::abs(tracker.HeadingOffset(state, command, 0.0)), 1e-3);
+}
+
+TEST(HzdTrackerTest, HeadingFeedbackChangesTheSwingLegTargetOnly) {
+  HzdTrackerConfig with;
+  with.heading_gain = 0.5;
+  with.foot_placement_gain = 0;
+  HzdTrackerConfig without = with;
+  without.heading_gain = 0;
+  const TrackerCommand command = Command();
+  ControlState state = OnTheGait(command, 0.3);
+  state.torso_yaw = 0.2;
+  Eigen::Matrix<double, 6, 1> torque;
+  Eigen::Vector4d error_with, error_without;
+  HzdTracker(Model(), with).Compute(state, command, &torque, &error_with);
+  HzdTracker(Model(), without).Compute(state, command, &torque, &error_without);
+  const HzdTracker tracker(Model(), with);
+  // enforced = (theta, qLA_sw, qKA_st, qKA_sw): the swing leg angle is entry 1.
+  EXPECT_NEAR(error_without[1] - error_with[1], tracker.HeadingOffset(state, command, 0.0), 1e-12);
+  EXPECT_NE(tracker.HeadingOffset(state, command, 0.0), 0.0);
+  EXPECT_EQ(error_with[0], error_without[0]);
+  EXPECT_EQ(error_with[2], error_without[2]);
+  EXPECT_EQ(error_with[3], error_without[3]);
+}
+
+TEST(HzdTrackerTest, RefusesBadHeadingGains) {
+  HzdTrackerConfig config;
+  config.heading_gain = std::nan("");
+  EXPECT_THAT([&] { HzdTracker t(Model(), config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("heading_gain must be finite")));
+  config.heading_gain = 0.5;
+  config.heading_speed_gate = 0;
+  EXPECT_THAT([&] { HzdTracker t(Model(), config); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("heading_speed_gate > 0")));
+}
+
 }  // namespace
 }  // namespace marlo::systems

@@ -206,5 +206,27 @@ TEST(StateEstimatorTest, RejectsBadConfiguration) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("must be positive")));
 }
 
+// The heading counts from the first message's yaw; its rate is the IMU's
+// rate about the world's vertical.
+TEST(StateEstimatorTest, YawCountsFromTheFirstMessage) {
+  Harness h;
+  MarloSensorMessage m = Message(1, 0.0, 0.0, 0.1, 1.2, -0.1, 1.2, 300, 0);
+  const auto at_yaw = [&](double yaw) {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
+    m.imu_orientation = {q.w(), q.x(), q.y(), q.z()};
+  };
+  at_yaw(3.0);
+  // Body rates of a torso pitched by 0.1 rad turning at 0.5 rad/s about world z.
+  m.imu_angular_velocity = {-0.5 * std::sin(0.1), 0, 0.5 * std::cos(0.1)};
+  EXPECT_NEAR(h.Feed(m).torso_yaw, 0.0, 1e-12);
+  m.sequence = 2;
+  at_yaw(-3.0);  // 0.28 rad further left, across +-pi
+  const ControlState& s = h.Feed(m);
+  EXPECT_NEAR(s.torso_yaw, 2 * M_PI - 6.0, 1e-12);
+  EXPECT_NEAR(s.torso_yaw_rate, 0.5, 1e-12);
+  EXPECT_NEAR(s.q[0], 0.1, 1e-12);
+}
+
 }  // namespace
 }  // namespace marlo::systems
