@@ -21,6 +21,7 @@ ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
   const auto& command = loop.operator_source->get_output_port(0);
   const auto& torque = loop.controller->GetOutputPort("motor_torque");
   builder.Connect(sensors, loop.controller->GetInputPort("sensors"));
+  builder.Connect(sensors, loop.log_row->GetInputPort("sensors"));
   builder.Connect(command, loop.controller->GetInputPort("command"));
   builder.Connect(torque, motor_torque);
   builder.Connect(loop.controller->GetOutputPort("control_state"),

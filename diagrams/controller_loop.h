@@ -15,8 +15,8 @@
 #include <memory>
 #include <vector>
 
+#include "diagrams/speed_profile.h"
 #include "diagrams/walking_controller.h"
-#include "diagrams/walking_simulation.h"
 #include "plants/terrain/terrain.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/primitives/vector_log_sink.h"

@@ -6,10 +6,14 @@
 //   speed profile --> command --+
 //                               v
 //        +-----------> [ WalkingController ] --motor_torque--> [ MarloHardwareIo ] <-- UDP -->
-//        robot |                                                        |          |
-//        +------------------------------ sensors -----------------+          +--> hardware_status
-//                                                                            |
-//                                             log sink (WalkingLogColumns) <-+
+//        |                      |  supervisor_status                 ^  |    |
+//        |                      +--> [ HardwareModeRequest ] --------+  |    +--> hardware_status
+//        +------------------------------ sensors -----------------------+
+//                                             log sink (WalkingLogColumns)
+//
+// HardwareModeRequest turns the controller's safe mode into damping
+// commands (diagrams/hardware_mode_request.h). The block's motor-angle
+// limits (SensorLimits) are the URDF's joint ranges unless set.
 //
 // The log has the simulation's columns; what only ground truth knows (base
 // pose, v_hip, terrain_under_torso) is NaN, q_/dq_ are the encoders as the
@@ -18,8 +22,8 @@
 #include <memory>
 #include <vector>
 
+#include "diagrams/speed_profile.h"
 #include "diagrams/walking_controller.h"
-#include "diagrams/walking_simulation.h"
 #include "systems/framework/diagram.h"
 #include "systems/hardware/marlo_hardware_io.h"
 #include "systems/primitives/vector_log_sink.h"
@@ -31,6 +35,9 @@ struct HardwareDiagramConfig {
   systems::MarloHardwareIoConfig hardware;  // its period is the controller's
   std::vector<SpeedSegment> speed_profile;  // at least one segment
   double log_period = 1e-3;                 // s
+  // When hardware.limits has no motor ranges: the URDF's joint ranges
+  // widened by this (rad).
+  double joint_range_margin = 0.2;
 };
 
 struct HardwareDiagram {
@@ -38,6 +45,8 @@ struct HardwareDiagram {
   const systems::MarloHardwareIo* hardware = nullptr;
   const systems::Diagram* controller = nullptr;  // the WalkingController diagram
   const systems::VectorLogSink* log = nullptr;   // columns: WalkingLogColumns()
+  // The same instants, columns HardwareLogColumns() (hardware_log_vector.h).
+  const systems::VectorLogSink* hardware_log = nullptr;
 };
 
 // Throws naming the field on bad input (a period that differs from the

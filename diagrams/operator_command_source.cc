@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "diagrams/walking_simulation.h"
+#include "diagrams/speed_profile.h"
 
 namespace marlo::diagrams {
 

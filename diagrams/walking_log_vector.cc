@@ -2,7 +2,6 @@
 
 #include <limits>
 
-#include "diagrams/walking_simulation.h"
 #include "plants/simbody/marlo_multibody.h"
 #include "systems/controllers/gait_supervisor.h"
 #include "systems/estimators/control_state.h"
@@ -32,6 +31,7 @@ WalkingLogVector::WalkingLogVector(std::shared_ptr<const plants::Terrain> terrai
   DeclareAbstractInputPort<systems::OperatorCommand>("command");
   DeclareVectorInputPort("push", 3, {{}, /*optional=*/true});
   DeclareAbstractInputPort<systems::SupervisorStatus>("supervisor_status", /*optional=*/true);
+  DeclareAbstractInputPort<systems::MarloSensorMessage>("sensors", /*optional=*/true);
   DeclareVectorOutputPort("row", static_cast<int>(WalkingLogColumns().size()),
                           &WalkingLogVector::CalcRow, systems::DirectFeedthrough::All(),
                           WalkingLogColumns());
@@ -49,6 +49,14 @@ void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd*
   const plants::MarloPose* pose = truth_port.HasValue(context)
                                       ? &truth_port.Eval<plants::MarloGroundTruth>(context).pose
                                       : nullptr;
+  // Without ground truth the encoders: as the robot side holds them now
+  // (so the t = 0 row has the connect reply's), else the estimate's.
+  const systems::InputPort& sensors_port = GetInputPort("sensors");
+  const systems::MarloSensorMessage* sensors =
+      sensors_port.HasValue(context) ? &sensors_port.Eval<systems::MarloSensorMessage>(context)
+                                     : nullptr;
+  const auto& encoder_angle = sensors ? sensors->motor_position : state.motor_position;
+  const auto& encoder_rate = sensors ? sensors->motor_velocity : state.motor_velocity;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   int i = 0;
   for (int k = 0; k < 3; ++k) (*row)[i++] = pose ? pose->torso_position[k] : nan;
@@ -57,10 +65,10 @@ void WalkingLogVector::CalcRow(const systems::Context& context, Eigen::VectorXd*
   (*row)[i++] = pose ? pose->torso_orientation.y() : nan;
   (*row)[i++] = pose ? pose->torso_orientation.z() : nan;
   for (int m = 0; m < systems::kNumMotors; ++m) {
-    (*row)[i++] = pose ? pose->motor_angle[m] : state.motor_position[m];
+    (*row)[i++] = pose ? pose->motor_angle[m] : encoder_angle[m];
   }
   for (int m = 0; m < systems::kNumMotors; ++m) {
-    (*row)[i++] = pose ? pose->motor_rate[m] : state.motor_velocity[m];
+    (*row)[i++] = pose ? pose->motor_rate[m] : encoder_rate[m];
   }
   for (int m = 0; m < systems::kNumMotors; ++m) (*row)[i++] = torque[m];
   (*row)[i++] = state.q[0];

@@ -10,23 +10,35 @@
 //   motor_torque [6] -----------------> | WalkingLogVector | --> row [WalkingLogColumns().size()]
 //   command (OperatorCommand) --------> |                  |
 //   push [3] -------------------------> |                  |
-//   supervisor_status ----------------> +------------------+
+//   supervisor_status ----------------> |                  |
+//   sensors (MarloSensorMessage) -----> +------------------+
 //
 // ground_truth and push are optional: the hardware diagram has neither (the
 // robot's pose is not measured, pushes are not known). Without ground truth
 // the base pose, v_hip and terrain_under_torso are NaN and q_/dq_ are the
-// encoder angles and rates of the controller's estimate; without push, 0.
+// encoder angles and rates of `sensors` (optional; without it, of the
+// controller's estimate, one tick older); without push, 0.
 // supervisor_status (SupervisorStatus, optional; without it NaN) gives
 // policy_clamped (1: a feature of the step was outside the policy's trained
 // range) and policy_fallback (1: the fallback policy chose the step's gait),
 // as the supervisor latched them with the step's alpha.
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "plants/terrain/terrain.h"
 #include "systems/framework/leaf_system.h"
 
 namespace marlo::diagrams {
+
+// The log's columns after "time" (which the log sink adds first), in order
+// (the renderer reads the first ones by name): base_x, base_y, base_z, base_qw, base_qx, base_qy,
+// base_qz, q_<motor> (6), dq_<motor> (6), tau_<motor> (6, motor side), theta, dtheta, phase, stance
+// (0 right, 1 left), step, v_cmd, v_measured (average speed of the last step), v_hip (forward
+// velocity of the torso), push_x, push_y, push_z, terrain_under_torso, policy_clamped,
+// policy_fallback.
+std::vector<std::string> WalkingLogColumns();
 
 class WalkingLogVector final : public systems::LeafSystem {
  public:

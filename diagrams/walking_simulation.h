@@ -16,7 +16,9 @@
 #include <memory>
 #include <vector>
 
+#include "diagrams/speed_profile.h"
 #include "diagrams/walking_controller.h"
+#include "diagrams/walking_log_vector.h"
 #include "gait/state_perturbation.h"
 #include "plants/simbody/marlo_plant.h"
 #include "plants/simbody/marlo_plant_options.h"
@@ -25,12 +27,6 @@
 #include "systems/primitives/vector_log_sink.h"
 
 namespace marlo::diagrams {
-
-// The commanded speed is held piecewise constant: `speed` from `start` on.
-struct SpeedSegment {
-  double start = 0;  // s
-  double speed = 0;  // m/s
-};
 
 // A force on the torso's centre of mass: `force` (world frame, N) from
 // `start` for `duration` seconds.
@@ -59,14 +55,6 @@ struct WalkingSimulationConfig {
   // controller.initial_step_speed.)
   double initial_gait_speed = std::numeric_limits<double>::quiet_NaN();
 };
-
-// The log's columns after "time" (which the log sink adds first), in order
-// (the renderer reads the first ones by name): base_x, base_y, base_z, base_qw, base_qx, base_qy,
-// base_qz, q_<motor> (6), dq_<motor> (6), tau_<motor> (6, motor side), theta, dtheta, phase, stance
-// (0 right, 1 left), step, v_cmd, v_measured (average speed of the last step), v_hip (forward
-// velocity of the torso), push_x, push_y, push_z, terrain_under_torso, policy_clamped,
-// policy_fallback (diagrams/walking_log_vector.h).
-std::vector<std::string> WalkingLogColumns();
 
 struct WalkingSimulation {
   std::unique_ptr<systems::Diagram> diagram;

@@ -2,8 +2,8 @@
 # I/O block. marlo_hw_lib is the runner the app and its tests share.
 marlo_add_library(marlo_hw_lib
   SOURCES hardware_runner.cc
-  PUBLIC_DEPS marlo_diagrams marlo_hardware
+  PUBLIC_DEPS marlo_diagrams_control marlo_hardware
   PRIVATE_DEPS marlo_controllers nlohmann_json::nlohmann_json)
 marlo_add_app(marlo-hw
   SOURCES main.cc
-  DEPS marlo_hw_lib marlo_sim_core CLI11::CLI11)
+  DEPS marlo_hw_lib marlo_sim_control CLI11::CLI11)

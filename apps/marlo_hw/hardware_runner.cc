@@ -7,7 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "diagrams/walking_simulation.h"
+#include "diagrams/hardware_log_vector.h"
+#include "diagrams/walking_log_vector.h"
 #include "systems/analysis/simulator.h"
 #include "systems/controllers/gait_supervisor.h"
 #include "systems/framework/atomic_file.h"
@@ -63,7 +64,44 @@ std::vector<double> PingRoundTrips(const std::string& robot, int count) {
   return us;
 }
 
+// The walking log's columns, then the hardware log's (the same instants).
+std::string LogCsv(const systems::VectorLog& walking, const systems::VectorLog& hardware) {
+  std::string text = "time";
+  for (const std::string& name : diagrams::WalkingLogColumns()) text += "," + name;
+  for (const std::string& name : diagrams::HardwareLogColumns()) text += "," + name;
+  text += "\n";
+  char buffer[32];
+  const std::size_t rows = std::min(walking.size(), hardware.size());
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::snprintf(buffer, sizeof(buffer), "%.9g", walking.times[i]);
+    text += buffer;
+    for (const Eigen::VectorXd* values : {&walking.values[i], &hardware.values[i]}) {
+      for (Eigen::Index j = 0; j < values->size(); ++j) {
+        std::snprintf(buffer, sizeof(buffer), ",%.9g", (*values)[j]);
+        text += buffer;
+      }
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+nlohmann::ordered_json FaultJson(const systems::FaultRecord& f) {
+  return {{"kind", f.kind},
+          {"start_s", f.start_s},
+          {"duration_s", f.duration_s},
+          {"commanded", std::string(systems::CommandModeName(f.commanded))},
+          {"detail", f.detail}};
+}
+
 }  // namespace
+
+std::string FaultToLine(const systems::FaultRecord& f) {
+  char times[96];
+  std::snprintf(times, sizeof(times), " at t = %.3f s for %.3f s", f.start_s, f.duration_s);
+  return "fault " + f.kind + times + " (" + std::string(systems::CommandModeName(f.commanded)) +
+         "): " + f.detail;
+}
 
 HardwareRunResult RunHardware(const HardwareRunOptions& options) {
   if (!(options.duration > 0) || !std::isfinite(options.duration)) {
@@ -84,14 +122,6 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
     result.written.push_back(dot);
   }
 
-  if (options.benchmark && options.ping_count > 0) {
-    const std::vector<double> ping =
-        PingRoundTrips(options.config.hardware.robot, options.ping_count);
-    if (!ping.empty()) {
-      summary.ping_p50_us = NearestRank(ping, 0.50);
-      summary.ping_p99_us = NearestRank(ping, 0.99);
-    }
-  }
   systems::Simulator simulator(*hw.diagram);
   // Real time: the simulator's pacing is the controller's clock; lock-step:
   // the robot's answers are.
@@ -108,6 +138,7 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   try {
     simulator.Initialize();
+    summary.started = true;
     if (options.benchmark) {
       const double period = options.config.controller.period;
       const long ticks = std::lround(options.duration / period);
@@ -144,7 +175,23 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.realtime_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
-  summary.hardware = status_port.Eval<systems::HardwareStatus>(context);
+  systems::Context& hardware_context =
+      hw.diagram->GetMutableSubsystemContext(*hw.hardware, &simulator.get_mutable_context());
+  if (summary.started) {
+    // Whatever ended the run, the robot's last commands are damping, then estop.
+    summary.stop = hw.hardware->SafeStop(&hardware_context, options.stop_damping_s,
+                                         summary.error.empty() ? "end of the run" : summary.error);
+  }
+  summary.hardware = hw.hardware->CurrentStatus(hardware_context);
+  if (summary.hardware.faults) summary.faults = *summary.hardware.faults;
+  if (options.benchmark && options.ping_count > 0 && summary.started) {
+    const std::vector<double> ping =
+        PingRoundTrips(options.config.hardware.robot, options.ping_count);
+    if (!ping.empty()) {
+      summary.ping_p50_us = NearestRank(ping, 0.50);
+      summary.ping_p99_us = NearestRank(ping, 0.99);
+    }
+  }
   const auto& supervisor =
       hw.diagram->GetOutputPort("supervisor_status").Eval<systems::SupervisorStatus>(context);
   summary.supervisor_mode = ModeName(supervisor.mode);
@@ -169,9 +216,12 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
     summary.round_trip_p50_us = NearestRank(round_trip_us, 0.50);
     summary.round_trip_p99_us = NearestRank(round_trip_us, 0.99);
   }
+  const systems::Context& hardware_log_context =
+      hw.diagram->GetSubsystemContext(*hw.hardware_log, context);
+  result.hardware_log = hw.hardware_log->GetLog(hardware_log_context);
   if (write) {
     const fs::path csv = options.out_dir / "log.csv";
-    hw.log->WriteCsv(log_context, csv);
+    systems::WriteFileAtomically(csv, LogCsv(result.log, result.hardware_log));
     result.written.push_back(csv);
     const fs::path json = options.out_dir / "summary.json";
     systems::WriteFileAtomically(json, HardwareSummaryToJson(summary) + "\n");
@@ -195,6 +245,7 @@ std::string HardwareSummaryToJson(const HardwareRunSummary& s) {
   j["max_motor_torque_nm"] = s.max_motor_torque_nm;
   j["supervisor_mode"] = s.supervisor_mode;
   j["supervisor_reason"] = s.supervisor_reason;
+  j["started"] = s.started;
   j["hardware"] = {{"connected", h.connected},
                    {"stale", h.stale},
                    {"last_mode", std::string(systems::CommandModeName(h.last_mode))},
@@ -204,12 +255,22 @@ std::string HardwareSummaryToJson(const HardwareRunSummary& s) {
                    {"datagrams_received", h.datagrams_received},
                    {"packets_accepted", h.packets_accepted},
                    {"malformed", h.malformed},
+                   {"implausible", h.implausible},
                    {"out_of_order", h.out_of_order},
                    {"dropped", h.dropped},
                    {"foreign", h.foreign},
+                   {"restarts", h.restarts},
                    {"saturated_commands", h.saturated_commands},
                    {"non_finite_commands", h.non_finite_commands},
+                   {"damping_commands", h.damping_commands},
+                   {"estop_commands", h.estop_commands},
                    {"last_sensor_sequence", h.last_sensor_sequence}};
+  j["faults"] = nlohmann::ordered_json::array();
+  for (const systems::FaultRecord& f : s.faults) j["faults"].push_back(FaultJson(f));
+  j["stop"] = {{"damping_commands", s.stop.damping_commands},
+               {"estop_commands", s.stop.estop_commands},
+               {"estop_acknowledged", s.stop.estop_acknowledged},
+               {"error", s.stop.error}};
   const auto optional = [&](const char* key, const std::optional<double>& value) {
     if (value) j[key] = *value;
   };
@@ -229,7 +290,10 @@ std::string HardwareSummaryToLine(const HardwareRunSummary& s) {
        << s.wall_time_s << " s wall, steps " << s.steps << ", supervisor " << s.supervisor_mode
        << ", commands " << s.hardware.commands_sent << ", accepted " << s.hardware.packets_accepted
        << ", malformed " << s.hardware.malformed << ", out of order " << s.hardware.out_of_order
-       << ", dropped " << s.hardware.dropped;
+       << ", dropped " << s.hardware.dropped << ", implausible " << s.hardware.implausible
+       << ", faults " << s.faults.size() << ", stop: damping " << s.stop.damping_commands
+       << " estop " << s.stop.estop_commands
+       << (s.stop.estop_acknowledged ? " (acknowledged)" : " (not acknowledged)");
   if (s.round_trip_p50_us) {
     line << ", round trip p50 " << *s.round_trip_p50_us << " us p99 " << *s.round_trip_p99_us
          << " us";

@@ -4,16 +4,45 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "apps/marlo_hw/hardware_runner.h"
-#include "apps/marlo_sim/scenario.h"
+#include "apps/marlo_sim/controller_scenario.h"
 
 namespace {
 
 std::atomic<bool> g_interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
 extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+
+std::string Number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", x);
+  return text;
+}
+
+// A number in (lo, hi] or [lo, hi], its message in %g (not 309 digits).
+CLI::Validator InRange(double lo, double hi, bool open_low, const std::string& unit) {
+  const std::string range = (open_low ? "(" : "[") + Number(lo) + ", " + Number(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double value = 0;
+        std::size_t used = 0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        const bool low_ok = open_low ? value > lo : value >= lo;
+        if (used != text.size() || !low_ok || !(value <= hi)) {
+          return "expected a number in " + range + " " + unit + ", found " + text;
+        }
+        return "";
+      },
+      "NUMBER in " + range + " " + unit);
+}
 
 }  // namespace
 
@@ -23,7 +52,7 @@ int main(int argc, char** argv) {
   std::string scenario_file =
       (marlo::sim::DefaultModelsDir() / "scenarios" / "planar_walk_0.8.yaml").string();
   std::optional<double> speed;
-  double duration = 10, watchdog_ms = 20;
+  double duration = 10, watchdog_ms = 20, stop_damping = 0.5;
   bool lockstep = false, benchmark = false;
   app.add_option("--robot", robot, "HOST:PORT of the robot or marlo-robot-emulator")
       ->capture_default_str();
@@ -34,37 +63,58 @@ int main(int argc, char** argv) {
   app.add_option("--fallback-policy", fallback_policy,
                  "policy for steps outside --policy's trained range (overrides the scenario's)");
   app.add_option("--speed", speed, "constant commanded speed, m/s (overrides the scenario's)")
-      ->check(CLI::Range(-marlo::sim::kMaxScenarioSpeed, marlo::sim::kMaxScenarioSpeed));
+      ->check(InRange(-marlo::sim::kMaxScenarioSpeed, marlo::sim::kMaxScenarioSpeed, false, "m/s"));
   app.add_option("--duration", duration, "seconds of robot time")
-      ->check(CLI::PositiveNumber)
+      ->check(InRange(0, marlo::sim::kMaxScenarioDuration, true, "s"))
+      ->capture_default_str();
+  app.add_option("--stop-damping-s", stop_damping,
+                 "on every way out: damping commands for this long, then estop")
+      ->check(InRange(0, 60, false, "s"))
       ->capture_default_str();
   app.add_option("--out", out_dir, "output folder (created if missing)")->required();
   app.add_flag("--lockstep", lockstep,
                "one robot period per command, waiting for each answer (default: real time)");
   app.add_option("--watchdog-ms", watchdog_ms, "stale sensor data after this many ms: damping")
-      ->check(CLI::PositiveNumber)
+      ->check(InRange(0, 10000, true, "ms"))
       ->capture_default_str();
   app.add_flag("--benchmark", benchmark,
                "advance one period at a time; tick and round-trip p50/p99 in the summary");
-  CLI11_PARSE(app, argc, argv);
+  // Exit status (docs/hardware.md): 0 the run ended normally (and --help),
+  // 1 nothing could run (bad arguments, no robot), 2 the run ended with an error.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  for (const auto& [flag, path] :
+       {std::pair{"--policy", &policy}, std::pair{"--fallback-policy", &fallback_policy}}) {
+    std::error_code error;
+    if (!path->empty() && !std::filesystem::is_regular_file(*path, error)) {
+      std::cerr << "marlo-hw: " << flag << ": no such file: " << *path << "\n";
+      return 1;
+    }
+  }
 
   std::signal(SIGINT, OnInterrupt);
   try {
-    const marlo::sim::Scenario scenario = marlo::sim::LoadScenario(scenario_file);
-    const marlo::diagrams::WalkingSimulationConfig sim =
-        marlo::sim::ToWalkingSimulationConfig(scenario);
+    const marlo::sim::ControllerScenario scenario =
+        marlo::sim::LoadControllerScenario(scenario_file, marlo::sim::DefaultModelsDir());
     marlo::hw::HardwareRunOptions options;
-    options.config.controller = sim.controller;
+    options.config.controller = marlo::sim::ToWalkingControllerConfig(scenario);
     if (!policy.empty()) options.config.controller.policy = policy;
     if (!fallback_policy.empty()) options.config.controller.fallback_policy = fallback_policy;
-    options.config.speed_profile = sim.speed_profile;
+    options.config.speed_profile = scenario.speed_profile;
     if (speed) options.config.speed_profile = {{0.0, *speed}};
-    options.config.log_period = sim.log_period;
+    options.config.log_period = scenario.log_period;
     options.config.hardware.robot = robot;
-    options.config.hardware.period = sim.controller.period;
+    options.config.hardware.period = options.config.controller.period;
     options.config.hardware.clock = lockstep ? marlo::systems::HardwareClock::kLockStep
                                              : marlo::systems::HardwareClock::kRealTime;
     options.config.hardware.watchdog_timeout = 1e-3 * watchdog_ms;
+    options.config.hardware.on_fault_end = [](const marlo::systems::FaultRecord& fault) {
+      std::cerr << "marlo-hw: " << marlo::hw::FaultToLine(fault) << std::endl;
+    };
+    options.stop_damping_s = stop_damping;
     options.duration = duration;
     options.out_dir = out_dir;
     options.benchmark = benchmark;
@@ -73,6 +123,7 @@ int main(int argc, char** argv) {
     for (const auto& path : result.written)
       std::cerr << "marlo-hw: wrote " << path.string() << "\n";
     std::cout << marlo::hw::HardwareSummaryToLine(result.summary) << std::endl;
+    if (!result.summary.started) return 1;
     return result.summary.error.empty() ? 0 : 2;
   } catch (const std::exception& e) {
     std::cerr << "marlo-hw: " << e.what() << "\n";

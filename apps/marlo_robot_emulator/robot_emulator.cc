@@ -111,8 +111,10 @@ void RobotEmulator::SendSensors(const systems::UdpAddress& to) {
   packet.message = diagram_->GetOutputPort("sensors").Eval<systems::MarloSensorMessage>(
       simulator_->get_context());
   packet.command_sequence = last_applied_;
+  // +1 per sensor packet (docs/hardware.md), whatever the plant stepped: a
+  // connect reply and a re-send's answer are packets of their own.
+  packet.message.sequence = ++stats_.sensor_packets_sent;
   socket_.SendTo(systems::EncodeSensorPacket(packet), to);
-  ++stats_.sensor_packets_sent;
 }
 
 void RobotEmulator::Serve(const std::atomic<bool>& stop, double max_time) {
@@ -155,7 +157,7 @@ void RobotEmulator::ServeLockStep(const std::atomic<bool>& stop, double max_time
 void RobotEmulator::ServeRealTime(const std::atomic<bool>& stop, double max_time) {
   using namespace systems;
   std::optional<UdpAddress> controller;
-  bool started = false;  // the robot's clock runs from the first command on
+  bool started = false;  // the robot's clock runs from the connect request on
   CommandPacket held;    // damping until the first command
   auto last_command = Clock::now();
   const auto period =
@@ -163,7 +165,7 @@ void RobotEmulator::ServeRealTime(const std::atomic<bool>& stop, double max_time
   auto next_tick = Clock::now() + period;
   while (!stop.load() && !(max_time > 0 && time() >= max_time - 0.5 * period_)) {
     // Take every command that has arrived; the newest sequence wins. Until
-    // the first command, wait for one.
+    // the connect request (or a first command), wait for one.
     const std::chrono::microseconds wait = started ? std::chrono::microseconds(0) : kStopPoll;
     for (auto datagram = socket_.Receive(wait); datagram;
          datagram = socket_.Receive(std::chrono::microseconds(0))) {
@@ -175,10 +177,15 @@ void RobotEmulator::ServeRealTime(const std::atomic<bool>& stop, double max_time
       }
       if (decoded.packet.sequence == 0) {
         // A connect request is answered at once with the present state,
-        // as in lock-step; the stream goes to the last controller heard.
+        // as in lock-step, and the stream starts: to the last controller heard.
         ++stats_.connects;
         last_applied_ = 0;
         SendSensors(datagram->from);
+        controller = datagram->from;
+        held = CommandPacket{};  // damping until its first command
+        last_command = Clock::now();
+        if (!started) next_tick = Clock::now() + period;
+        started = true;
       } else if (decoded.packet.sequence > last_applied_) {
         held = decoded.packet;
         last_applied_ = held.sequence;

@@ -14,11 +14,14 @@
 // a re-send: it is answered again without advancing. The connect request
 // (sequence 0) is answered with the present state and restarts the
 // command numbering.
-// Real time: a connect request is answered at once (no step); from the
-// first command on, the plant advances one period per wall-clock period
-// with the newest command received, and every period's sensor packet goes
-// to the controller that sent it. With no command for `watchdog_timeout`
-// the robot damps its joints.
+// Real time: a connect request is answered at once (no step) and starts
+// the stream: from then on (or from a first command), the plant advances
+// one period per wall-clock period with the newest command received
+// (damping until the first), and every period's sensor packet goes to the
+// controller heard last. With no command for `watchdog_timeout` the robot
+// damps its joints.
+// Sensor packets are numbered +1 per packet (a connect reply and a
+// re-send's answer too), from 1.
 // Modes (CommandMode): run applies the torques; damping applies
 // -damping x joint rate (motor side, clamped at the motor's limit), from
 // the plant's own encoders; estop applies zero torque.

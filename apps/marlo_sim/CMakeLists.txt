@@ -1,18 +1,24 @@
 # marlo-sim: scenario files in, a walking run's log, diagram and summary out.
 #
-# marlo_sim_core: scenario reading, run summaries and the fall monitor (no
-# diagram code, so it is built and tested on its own). marlo_sim_lib: the
+# marlo_sim_control: a scenario's controller part (policy, speed profile,
+# gains), what the robot's program reads: no simulation code. marlo_sim_core:
+# the whole scenario, run summaries and the fall monitor. marlo_sim_lib: the
 # runner the app and the acceptance tests share; it needs
 # diagrams::MakeWalkingSimulation.
+marlo_add_library(marlo_sim_control
+  SOURCES
+    scenario_yaml.cc
+    controller_scenario.cc
+  PUBLIC_DEPS marlo_diagrams_control yaml-cpp)
+# Relative paths in scenarios fall back to the repository's models/ folder.
+target_compile_definitions(marlo_sim_control PRIVATE MARLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 marlo_add_library(marlo_sim_core
   SOURCES
     scenario.cc
     run_summary.cc
     fall_monitor.cc
-  PUBLIC_DEPS marlo_systems marlo_terrain marlo_plants_simbody
+  PUBLIC_DEPS marlo_sim_control marlo_systems marlo_terrain marlo_plants_simbody
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
-# Relative paths in scenarios fall back to the repository's models/ folder.
-target_compile_definitions(marlo_sim_core PRIVATE MARLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TARGET marlo_diagrams AND EXISTS "${PROJECT_SOURCE_DIR}/diagrams/walking_simulation.cc")
   marlo_add_library(marlo_sim_lib

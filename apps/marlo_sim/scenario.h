@@ -20,6 +20,9 @@
 // names the key path and line, e.g.
 //   "models/scenarios/x.yaml: pushes[1].duration (line 12): expected a
 //    number in (0, 10] s, found -1".
+// The controller part (policy, speed profile, gains) is ControllerScenario
+// (controller_scenario.h, no simulation code), which the robot's program
+// reads on its own.
 
 #include <cstdint>
 #include <filesystem>
@@ -28,63 +31,26 @@
 #include <string>
 #include <vector>
 
+#include "apps/marlo_sim/controller_scenario.h"
 #include "diagrams/walking_simulation.h"
 #include "plants/simbody/marlo_plant_options.h"
 #include "plants/terrain/terrain.h"
 
 namespace marlo::sim {
 
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-struct Scenario {
-  std::filesystem::path file;  // where it was read from (empty when parsed from text)
-  std::string name;            // the file's stem
-  std::string description;
-  bool planar = true;    // plant: planar | 3d
-  double duration = 20;  // s
+struct Scenario : ControllerScenario {
   plants::Terrain terrain = plants::Terrain::Flat();
-  std::vector<diagrams::SpeedSegment> speed_profile{{0.0, 0.0}};  // starts at 0, increasing
   std::vector<diagrams::Push> pushes;
-  std::filesystem::path policy;                  // resolved, existing
-  std::filesystem::path fallback_policy;         // resolved, existing; empty: none
-  std::filesystem::path urdf;                    // resolved, existing
   plants::MarloPlantOptions plant_options;       // .planar follows `plant`
-  double log_period = 1e-3;                      // s
   double initial_speed = 0;                      // m/s, forward speed of the initial state
   gait::StatePerturbation initial_perturbation;  // of the initial state (rad, rad/s)
-  // The periodic gait the run starts on (m/s); NaN: the first commanded speed's.
-  double initial_gait_speed = std::numeric_limits<double>::quiet_NaN();
-  std::uint64_t seed = 0;  // for anything random in a run (none yet)
-  // The controller's speed feedbacks (key `controller`; WalkingControllerConfig).
-  double speed_regulation_gain = 1.0;
-  double max_speedup = 0.25;               // m/s per step
-  double max_slowdown = 0.5;               // m/s per step
-  double foot_placement_gain = 0.6;        // rad per m/s, within the step
-  double foot_placement_max_offset = 0.3;  // rad
-  double step_foot_placement_gain = 0.0;   // rad per m/s, step to step
-  double swing_extension_rate = 4.0;       // rad/s of swing knee past T
-  double swing_retraction_rate = 2.0;      // rad/s of swing leg past T
-  double swing_retraction_max = 0.2;       // rad, the retraction's bound
-  // The 3D robot's lateral foot placement (LateralFootPlacementConfig).
-  double lateral_velocity_gain = 0.25;  // m of foot offset per m/s
-  double lateral_max_offset = 0.15;     // m
-  double roll_kp = 400.0;               // N m/rad, joint side
-  double roll_kd = 40.0;                // N m s/rad
+  std::uint64_t seed = 0;                        // for anything random in a run (none yet)
 };
 
-// Limits the reader enforces (beyond the plant's own, which it mirrors).
-inline constexpr double kMaxScenarioDuration = 3600;  // s
-inline constexpr double kMaxScenarioSpeed = 2.0;      // m/s, |speed|
-inline constexpr double kMaxPushForce = 2000;         // N, |force|
-inline constexpr double kMaxPushDuration = 10;        // s
-
-// The repository's models/ folder, where relative `policy`, `urdf` and
-// `terrain_file` paths are looked up when not found next to the scenario.
-// MARLO_MODELS_DIR in the environment overrides the compiled-in default.
-std::filesystem::path DefaultModelsDir();
+// Limits the reader enforces (beyond the plant's own, which it mirrors, and
+// controller_scenario.h's).
+inline constexpr double kMaxPushForce = 2000;   // N, |force|
+inline constexpr double kMaxPushDuration = 10;  // s
 
 // Reads and checks a scenario file. Throws ScenarioError.
 Scenario LoadScenario(const std::filesystem::path& file);
@@ -101,6 +67,6 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
 diagrams::WalkingSimulationConfig ToWalkingSimulationConfig(const Scenario& scenario);
 
 // The commanded speed at time t (the segment holding t).
-double CommandedSpeedAt(const std::vector<diagrams::SpeedSegment>& profile, double t);
+using diagrams::CommandedSpeedAt;
 
 }  // namespace marlo::sim

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "diagrams/walking_log_vector.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/simbody/marlo_plant.h"
 
@@ -47,6 +48,29 @@ TEST(HardwareDiagramTest, BuildsWithoutTouchingTheNetwork) {
   EXPECT_NO_THROW(hw.diagram->GetOutputPort("hardware_status"));
   EXPECT_NO_THROW(hw.diagram->GetOutputPort("supervisor_status"));
   EXPECT_EQ(hw.diagram->num_input_ports(), 0);
+}
+
+// The controller's safe mode reaches the block as a damping request: before
+// any sensor data the supervisor is not walking, so the block would damp.
+// The block's motor-angle limits are the URDF's joint ranges + the margin.
+TEST(HardwareDiagramTest, SafeModeRequestsDampingAndJointRangesAreChecked) {
+  HardwareDiagramConfig config = Config();
+  config.hardware.robot = "127.0.0.1:9";
+  const HardwareDiagram hw = MakeHardwareDiagram(config);
+  auto context = hw.diagram->CreateDefaultContext();
+  const systems::Context& block_context = hw.diagram->GetSubsystemContext(*hw.hardware, *context);
+  const auto& request =
+      hw.hardware->mode_request_input().Eval<systems::CommandRequest>(block_context);
+  EXPECT_EQ(request.mode, systems::CommandMode::kDamping);
+  EXPECT_EQ(request.kind, "controller_safe_mode");
+  EXPECT_EQ(request.reason, "supervisor: no sensor data yet");
+  const systems::SensorLimits& limits = hw.hardware->config().limits;
+  // right_motor_a: -1.876228946 .. 0.785398163 rad in the URDF.
+  EXPECT_DOUBLE_EQ(limits.motor_position_min[systems::kRightMotorA], -1.876228946 - 0.2);
+  EXPECT_DOUBLE_EQ(limits.motor_position_max[systems::kRightMotorA], 0.785398163 + 0.2);
+  // right_hip_abduction: -0.28 .. 0.13.
+  EXPECT_DOUBLE_EQ(limits.motor_position_min[systems::kRightHip], -0.28 - 0.2);
+  EXPECT_NE(hw.hardware_log, nullptr);
 }
 
 TEST(HardwareDiagramTest, BadConfigNamesTheField) {

@@ -6,4 +6,4 @@ marlo_add_test(gait_test
     gait_spec_test.cc
     gait_optimizer_test.cc
     gait_builder_test.cc
-  DEPS marlo_gait marlo_plants_rigid marlo_plants_model nlohmann_json::nlohmann_json)
+  DEPS marlo_gait_design marlo_gait marlo_plants_rigid marlo_plants_model nlohmann_json::nlohmann_json)

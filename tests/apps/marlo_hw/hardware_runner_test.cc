@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -15,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 diagrams::WalkingSimulationConfig PlanarWalk() {
@@ -32,8 +35,22 @@ HardwareRunOptions OptionsFor(const std::string& robot, const fs::path& out) {
   options.config.hardware.clock = systems::HardwareClock::kLockStep;
   options.duration = 0.3;
   options.out_dir = out;
+  options.stop_damping_s = 0.01;
   return options;
 }
+
+// Runs a command; its exit status and what it printed (stdout and stderr).
+std::pair<int, std::string> RunCommand(const std::string& command) {
+  std::string output;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, ""};
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+const std::string kMarloHw = MARLO_BINARY_DIR "/apps/marlo_hw/marlo-hw";
 
 fs::path FreshDir(const std::string& name) {
   const fs::path dir = fs::path(MARLO_BINARY_DIR) / "test_out" / name;
@@ -67,23 +84,45 @@ TEST(HardwareRunnerTest, LockStepRunAgainstTheEmulatorWritesLogAndSummary) {
   EXPECT_EQ(s.clock, "lock-step");
   EXPECT_DOUBLE_EQ(s.duration_s, 0.3);
   EXPECT_EQ(s.supervisor_mode, "walk") << s.supervisor_reason;
-  EXPECT_EQ(s.hardware.commands_sent, 300u);  // connect request + the updates at 1..299 ms
-  EXPECT_EQ(s.hardware.packets_accepted, 300u);
+  EXPECT_TRUE(s.started);
+  // The connect request, the updates at 1..299 ms, then the stop: 10 damping
+  // commands and one estop, each answered.
+  EXPECT_EQ(s.hardware.commands_sent, 311u);
+  EXPECT_EQ(s.hardware.packets_accepted, 311u);
+  EXPECT_EQ(s.stop.damping_commands, 10u);
+  EXPECT_EQ(s.stop.estop_commands, 1u);
+  EXPECT_TRUE(s.stop.estop_acknowledged);
+  EXPECT_EQ(s.hardware.last_mode, systems::CommandMode::kEstop);
+  ASSERT_FALSE(s.faults.empty());
+  EXPECT_EQ(s.faults.back().kind, "stop");
+  EXPECT_EQ(s.faults.back().detail, "end of the run");
   ASSERT_TRUE(s.round_trip_p50_us && s.round_trip_p99_us && s.tick_p50_us);
   EXPECT_GT(*s.round_trip_p50_us, 0.0);
   EXPECT_LE(*s.round_trip_p50_us, *s.round_trip_p99_us);
   ASSERT_TRUE(s.ping_p50_us && s.ping_p99_us);  // the connect requests were answered
   EXPECT_LE(*s.ping_p50_us, *s.ping_p99_us);
   EXPECT_EQ(result.log.size(), 301u);  // 0, 1 ms, ..., 300 ms
+  EXPECT_EQ(result.hardware_log.size(), 301u);
+  // The t = 0 row has the connect reply's encoders, not zeros.
+  const std::vector<std::string> columns = diagrams::WalkingLogColumns();
+  const auto q = std::find(columns.begin(), columns.end(), "q_right_motor_b") - columns.begin();
+  EXPECT_NE(result.log.values[0][q], 0.0);
+  EXPECT_EQ(result.log.values[0][q], result.log.values[1][q]);  // no step between them
 
   ASSERT_EQ(result.written.size(), 3u);
   EXPECT_EQ(result.written[0], out / "diagram.dot");
   EXPECT_EQ(FirstLine(out / "log.csv").rfind("time,base_x,base_y,base_z", 0), 0u);
+  EXPECT_THAT(FirstLine(out / "log.csv"),
+              ::testing::EndsWith(",hw_mode,hw_fault,hw_commands_sent,hw_packets_accepted"));
   std::ifstream summary_file(out / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
   EXPECT_EQ(summary["clock"], "lock-step");
-  EXPECT_EQ(summary["hardware"]["commands_sent"], 300);
-  EXPECT_EQ(summary["hardware"]["last_mode"], "run");
+  EXPECT_EQ(summary["hardware"]["commands_sent"], 311);
+  EXPECT_EQ(summary["hardware"]["last_mode"], "estop");
+  EXPECT_EQ(summary["stop"]["estop_acknowledged"], true);
+  ASSERT_TRUE(summary["faults"].is_array());
+  EXPECT_EQ(summary["faults"].back()["kind"], "stop");
+  EXPECT_EQ(summary["faults"].back()["commanded"], "damping");
   EXPECT_EQ(summary["error"], "");
   EXPECT_TRUE(summary.contains("round_trip_p99_us"));
 }
@@ -95,6 +134,8 @@ TEST(HardwareRunnerTest, MissingRobotIsReportedInTheSummary) {
   HardwareRunOptions options = OptionsFor(silent.local_address().ToString(), out);
   options.config.hardware.connect_timeout = 0.2;
   const HardwareRunResult result = RunHardware(options);
+  EXPECT_FALSE(result.summary.started);  // nothing ran: marlo-hw exits 1
+  EXPECT_EQ(result.summary.stop.damping_commands, 0u);
   EXPECT_THAT(result.summary.error,
               HasSubstr("no valid sensor packet from " + silent.local_address().ToString()));
   EXPECT_TRUE(fs::exists(out / "log.csv"));
@@ -119,6 +160,44 @@ TEST(HardwareRunnerTest, InterruptStopsTheRunAndSaysSo) {
   EXPECT_THAT(result.summary.error, StartsWith("interrupted at t = "));
   EXPECT_LT(result.summary.duration_s, 0.3);
   EXPECT_TRUE(result.written.empty());
+  // The interrupt, too, ends in damping and an acknowledged estop.
+  EXPECT_EQ(result.summary.stop.damping_commands, 10u);
+  EXPECT_TRUE(result.summary.stop.estop_acknowledged);
+  EXPECT_EQ(result.summary.hardware.last_mode, systems::CommandMode::kEstop);
+}
+
+// The robot's program links no simulation code (libsvm comes with the
+// learned policies' SVR regressor).
+TEST(MarloHwBinaryTest, LinksNoSimulator) {
+  const auto [status, output] = RunCommand("ldd " + kMarloHw);
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_THAT(output, HasSubstr("libmarlo_diagrams_control"));
+  for (const char* library :
+       {"Simbody", "simbody", "SimTK", "nlopt", "OSMesa", "libmarlo_diagrams.so", "plants_simbody",
+        "gait_design", "marlo_sim_core"}) {
+    EXPECT_THAT(output, Not(HasSubstr(library))) << library;
+  }
+}
+
+// Exit status: 1 when nothing could run, with a message naming the option.
+TEST(MarloHwBinaryTest, BadArgumentsExitOneAndSayWhy) {
+  auto [status, output] = RunCommand(kMarloHw + " --out /tmp/unused --duration -1");
+  EXPECT_EQ(status, 1);
+  EXPECT_THAT(output, HasSubstr("expected a number in (0, 3600] s, found -1"));
+  std::tie(status, output) = RunCommand(kMarloHw + " --out /tmp/unused --speed 1e308");
+  EXPECT_EQ(status, 1);
+  EXPECT_THAT(output, HasSubstr("expected a number in [-2, 2] m/s, found 1e308"));
+  EXPECT_THAT(output, Not(HasSubstr("000000000000")));
+  std::tie(status, output) = RunCommand(kMarloHw + " --out /tmp/unused --nonsense");
+  EXPECT_EQ(status, 1);
+  std::tie(status, output) = RunCommand(kMarloHw + " --out /tmp/unused --policy /nonexistent.json");
+  EXPECT_EQ(status, 1);
+  EXPECT_THAT(output, HasSubstr("marlo-hw: --policy: no such file: /nonexistent.json"));
+  std::tie(status, output) = RunCommand(kMarloHw + " --out /tmp/unused --robot 127.0.0.1:0");
+  EXPECT_EQ(status, 1);
+  EXPECT_THAT(output, HasSubstr("port 0 in '127.0.0.1:0' is not a port a robot can listen on"));
+  std::tie(status, output) = RunCommand(kMarloHw + " --help");
+  EXPECT_EQ(status, 0);
 }
 
 TEST(HardwareRunnerTest, BadDurationIsRejected) {

@@ -55,6 +55,7 @@ TEST(RobotEmulatorTest, LockStepAdvancesOncePerNewCommand) {
   ASSERT_TRUE(hello.ok()) << hello.error;
   EXPECT_EQ(hello.packet.message.time, 0.0);
   EXPECT_EQ(hello.packet.command_sequence, 0u);
+  EXPECT_EQ(hello.packet.message.sequence, 1u);  // +1 per packet, from 1
 
   command.sequence = 1;
   command.mode = CommandMode::kRun;
@@ -62,12 +63,16 @@ TEST(RobotEmulatorTest, LockStepAdvancesOncePerNewCommand) {
   ASSERT_TRUE(first.ok()) << first.error;
   EXPECT_DOUBLE_EQ(first.packet.message.time, 0.001);
   EXPECT_EQ(first.packet.command_sequence, 1u);
-  EXPECT_GT(first.packet.message.sequence, hello.packet.message.sequence);
+  EXPECT_EQ(first.packet.message.sequence, 2u);
 
-  // A re-send is answered with the same packet: no second period.
+  // A re-send is answered with the same state, no second period, in a
+  // packet of its own (the next number).
   const auto again = served.Exchange(command);
   ASSERT_TRUE(again.ok()) << again.error;
-  EXPECT_EQ(systems::EncodeSensorPacket(again.packet), systems::EncodeSensorPacket(first.packet));
+  EXPECT_EQ(again.packet.message.sequence, 3u);
+  systems::SensorPacket renumbered = again.packet;
+  renumbered.message.sequence = first.packet.message.sequence;
+  EXPECT_EQ(systems::EncodeSensorPacket(renumbered), systems::EncodeSensorPacket(first.packet));
 
   command.sequence = 2;
   command.mode = CommandMode::kDamping;
@@ -93,6 +98,29 @@ TEST(RobotEmulatorTest, LockStepAdvancesOncePerNewCommand) {
   EXPECT_EQ(stats.malformed, 1u);
   EXPECT_EQ(stats.last_error, "command packet: 3 bytes, shorter than the 16-byte header");
   EXPECT_DOUBLE_EQ(served.emulator.time(), 0.003);
+}
+
+// Real time: the connect request starts the stream (one packet per period,
+// +1 each, damping until a command), before any numbered command.
+TEST(RobotEmulatorTest, RealTimeStreamsFromTheConnectRequest) {
+  RobotEmulatorOptions options = LockStepOnAnyPort();
+  options.lockstep = false;
+  Served served(options);
+  served.controller.SendTo(systems::EncodeCommandPacket(CommandPacket{}),
+                           served.emulator.address());
+  std::vector<std::uint64_t> sequences;
+  for (int i = 0; i < 5; ++i) {
+    auto reply = served.controller.Receive(std::chrono::seconds(10));
+    ASSERT_TRUE(reply);
+    const auto packet = systems::DecodeSensorPacket(reply->bytes);
+    ASSERT_TRUE(packet.ok()) << packet.error;
+    EXPECT_EQ(packet.packet.command_sequence, 0u);
+    sequences.push_back(packet.packet.message.sequence);
+  }
+  EXPECT_EQ(sequences, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  served.Stop();
+  EXPECT_GE(served.emulator.time(), 0.004);
+  EXPECT_EQ(served.emulator.statistics().commands_applied, 0u);
 }
 
 // Damping opposes the joint rates the robot measures; estop applies none.

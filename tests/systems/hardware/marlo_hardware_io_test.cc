@@ -133,7 +133,9 @@ std::vector<Bytes> AnswerWith(std::uint64_t sequence, std::uint64_t answered) {
 
 TEST(MarloHardwareIoTest, HasThePlantsPortsAndNoFeedthrough) {
   MarloHardwareIo block(MarloHardwareIoConfig{});
-  ASSERT_EQ(block.num_input_ports(), 1);
+  ASSERT_EQ(block.num_input_ports(), 2);
+  EXPECT_EQ(block.GetInputPort("mode_request").signature().type,
+            std::type_index(typeid(CommandRequest)));
   ASSERT_EQ(block.num_output_ports(), 2);
   EXPECT_EQ(block.GetInputPort("motor_torque").kind(), PortKind::kVector);
   EXPECT_EQ(block.GetInputPort("motor_torque").size(), kNumMotors);
@@ -143,6 +145,8 @@ TEST(MarloHardwareIoTest, HasThePlantsPortsAndNoFeedthrough) {
             std::type_index(typeid(HardwareStatus)));
   EXPECT_FALSE(block.HasDirectFeedthrough(0, 0));
   EXPECT_FALSE(block.HasDirectFeedthrough(0, 1));
+  EXPECT_FALSE(block.HasDirectFeedthrough(1, 0));
+  EXPECT_FALSE(block.HasDirectFeedthrough(1, 1));
 }
 
 TEST(MarloHardwareIoTest, BadConfigNamesTheField) {
@@ -176,6 +180,11 @@ TEST(MarloHardwareIoTest, BadConfigNamesTheField) {
   c = {};
   c.retries = -1;
   EXPECT_EQ(error(c), "MarloHardwareIo 'hardware_io': retries must be >= 0, got -1");
+  c = {};
+  c.robot = "127.0.0.1:0";
+  EXPECT_EQ(error(c),
+            "MarloHardwareIo 'hardware_io': robot: port 0 in '127.0.0.1:0' is not a port a "
+            "robot can listen on (1-65535)");
 }
 
 TEST(MarloHardwareIoTest, MakeCommandSaturatesLegsAndHipsAtTheirLimits) {
@@ -248,7 +257,9 @@ TEST(MarloHardwareIoTest, NonFiniteTorqueSendsZeroTorqueInDamping) {
   const HardwareStatus& s = rig.status();
   EXPECT_EQ(s.non_finite_commands, 3u);
   EXPECT_EQ(s.last_mode, CommandMode::kDamping);
-  EXPECT_EQ(s.fault, "non-finite torque in port 'motor_torque' element left_motor_b: damping");
+  EXPECT_EQ(s.fault,
+            "non_finite_torque: non-finite torque in port 'motor_torque' element left_motor_b: "
+            "damping");
 }
 
 // Around the answers the robot also sends a duplicate, an old packet, a
@@ -342,6 +353,8 @@ TEST(MarloHardwareIoTest, RealTimeWatchdogDampsUntilPacketsReturn) {
   config.now = [&] {
     return std::chrono::steady_clock::time_point(std::chrono::nanoseconds(now_ns.load()));
   };
+  std::vector<FaultRecord> ended;
+  config.on_fault_end = [&](const FaultRecord& f) { ended.push_back(f); };
   Rig rig(config, Torque({1, 1, 1, 1, 1, 1}));
   rig.simulator->Initialize();
   ASSERT_TRUE(rig.status().connected);
@@ -383,6 +396,291 @@ TEST(MarloHardwareIoTest, RealTimeWatchdogDampsUntilPacketsReturn) {
   ASSERT_EQ(commands.size(), 4u);
   EXPECT_EQ(commands[3].mode, CommandMode::kRun);
   EXPECT_EQ(commands[3].sensor_sequence, 5u);
+
+  // The short trip is in the history and was reported once, when it ended.
+  ASSERT_TRUE(s.faults);
+  ASSERT_EQ(s.faults->size(), 1u);
+  const FaultRecord& f = s.faults->front();
+  EXPECT_EQ(f.kind, "watchdog");
+  EXPECT_DOUBLE_EQ(f.start_s, 0.002);
+  EXPECT_DOUBLE_EQ(f.duration_s, 0.001);
+  EXPECT_EQ(f.commanded, CommandMode::kDamping);
+  EXPECT_FALSE(f.open);
+  EXPECT_EQ(f.detail, "no valid sensor packet from " + robot.address().ToString() + " for 0.025 s");
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(ended[0].kind, "watchdog");
+  EXPECT_DOUBLE_EQ(ended[0].duration_s, 0.001);
+}
+
+// The controller's safe mode (the supervisor not walking: the hardware
+// diagram's HardwareModeRequest) goes out as damping, never as the
+// tracker's zero-torque run commands, and an e-stop request as estop.
+TEST(MarloHardwareIoTest, ModeRequestOverridesTheTorques) {
+  LoopbackRobot robot([](const CommandPacket& c, const UdpAddress&) {
+    return AnswerWith(c.sequence + 1, c.sequence);
+  });
+  Rig rig(ConfigFor(robot, HardwareClock::kLockStep), Torque({0, 0, 0, 0, 0, 0}));
+  Context& context = rig.simulator->get_mutable_context();
+  rig.block.mode_request_input().FixValue(
+      &context, CommandRequest{CommandMode::kDamping, "controller_safe_mode",
+                               "stale data in port 'sensors'"});
+  rig.simulator->Initialize();
+  rig.simulator->AdvanceTo(0.0025);
+  EXPECT_EQ(rig.status().fault, "controller_safe_mode: stale data in port 'sensors': damping");
+  rig.block.mode_request_input().FixValue(&context, CommandRequest{});
+  rig.simulator->AdvanceTo(0.0035);
+  rig.block.mode_request_input().FixValue(
+      &context, CommandRequest{CommandMode::kEstop, "operator_estop", "key e"});
+  rig.simulator->AdvanceTo(0.0045);
+  const std::vector<CommandPacket> commands = robot.commands();
+  ASSERT_EQ(commands.size(), 5u);
+  EXPECT_EQ(commands[1].mode, CommandMode::kDamping);
+  EXPECT_EQ(commands[2].mode, CommandMode::kDamping);
+  EXPECT_EQ(commands[3].mode, CommandMode::kRun);
+  EXPECT_EQ(commands[4].mode, CommandMode::kEstop);
+  const HardwareStatus& s = rig.status();
+  EXPECT_EQ(s.damping_commands, 2u);
+  EXPECT_EQ(s.estop_commands, 1u);
+  ASSERT_TRUE(s.faults);
+  ASSERT_EQ(s.faults->size(), 2u);
+  EXPECT_EQ((*s.faults)[0].kind, "controller_safe_mode");
+  EXPECT_DOUBLE_EQ((*s.faults)[0].start_s, 0.001);
+  EXPECT_DOUBLE_EQ((*s.faults)[0].duration_s, 0.002);
+  EXPECT_EQ((*s.faults)[1].kind, "operator_estop");
+  EXPECT_EQ((*s.faults)[1].commanded, CommandMode::kEstop);
+  EXPECT_TRUE((*s.faults)[1].open);
+}
+
+TEST(SensorPlausibilityTest, NamesTheFieldAndTheLimit) {
+  SensorLimits limits;
+  limits.motor_position_min.fill(-2);
+  limits.motor_position_max.fill(2);
+  MarloSensorMessage m;
+  m.time = 1;
+  EXPECT_EQ(CheckSensorPlausibility(m, limits, 0.5), "");
+  EXPECT_EQ(CheckSensorPlausibility(m, limits, 1.0), "");  // an answer without a step
+  MarloSensorMessage bad = m;
+  bad.imu_orientation = {0, 0, 0, 0};
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "imu_orientation has norm 0, outside 1 +- 0.05");
+  bad.imu_orientation = {1e300, 1e300, 0, 0};
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "imu_orientation has norm inf, outside 1 +- 0.05");
+  bad = m;
+  bad.imu_angular_velocity[1] = 1e300;
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "imu_angular_velocity[1] is 1e+300 rad/s, beyond +-50");
+  bad = m;
+  bad.imu_linear_acceleration[2] = -3000;
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "imu_linear_acceleration[2] is -3000 m/s^2, beyond +-2000");
+  bad = m;
+  bad.motor_velocity[4] = 500;
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "motor_velocity[4] is 500 rad/s, beyond +-100");
+  bad = m;
+  bad.motor_position[3] = 2.5;
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "motor_position[3] (left_motor_a) is 2.5 rad, outside [-2, 2]");
+  bad = m;
+  bad.leg_force[1] = 1e6;
+  EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
+            "leg_force[1] is 1e+06 N, outside [-2000, 20000]");
+  EXPECT_EQ(CheckSensorPlausibility(m, limits, 1.5), "time went back from 1.5 s to 1 s");
+}
+
+// Implausible answers are not passed on and the next command damps; a
+// plausible one brings the run back.
+TEST(MarloHardwareIoTest, ImplausibleSensorPacketsDamp) {
+  LoopbackRobot robot([](const CommandPacket& c, const UdpAddress&) {
+    SensorPacket p = MakeSensor(c.sequence + 1, c.sequence);
+    switch (c.sequence) {
+      case 2:
+        p.message.imu_orientation = {0, 0, 0, 0};
+        break;
+      case 3:
+        p.message.imu_orientation = {1e300, 1e300, 1e300, 1e300};
+        break;
+      case 4:
+        p.message.imu_angular_velocity = {1e300, 0, 0};
+        break;
+      case 6:
+        p.message.motor_position[0] = 1e3;
+        break;
+      case 7:
+        p.message.leg_force[0] = 1e6;
+        break;
+      case 8:
+        p.message.time = 0;
+        break;
+    }
+    return std::vector<Bytes>{EncodeSensorPacket(p)};
+  });
+  MarloHardwareIoConfig config = ConfigFor(robot, HardwareClock::kLockStep);
+  config.limits.motor_position_min.fill(-100);
+  config.limits.motor_position_max.fill(100);
+  Rig rig(config, Torque({5, 5, 3, 5, 5, 3}));
+  rig.simulator->Initialize();
+  rig.simulator->AdvanceTo(0.0105);  // commands 1..10
+  const std::vector<CommandPacket> commands = robot.commands();
+  ASSERT_EQ(commands.size(), 11u);
+  for (std::uint64_t k = 1; k <= 10; ++k) {
+    SCOPED_TRACE(k);
+    // Command k follows the answer to command k - 1.
+    const bool after_bad = k - 1 >= 2 && k - 1 != 5 && k - 1 <= 8;
+    EXPECT_EQ(commands[k].mode, after_bad ? CommandMode::kDamping : CommandMode::kRun);
+    if (after_bad) {
+      EXPECT_EQ(commands[k].motor_torque, (std::array<double, 6>{}));
+    }
+  }
+  const HardwareStatus& s = rig.status();
+  EXPECT_EQ(s.implausible, 6u);
+  EXPECT_EQ(s.packets_accepted, 5u);  // the connect reply and the answers to 1, 5, 9, 10
+  EXPECT_EQ(s.malformed + s.out_of_order + s.dropped, 0u);
+  EXPECT_EQ(rig.sensors().sequence, 11u);
+  EXPECT_EQ(s.last_error, "implausible sensor packet 9: time went back from 0.339333 s to 0 s");
+  ASSERT_TRUE(s.faults);
+  ASSERT_EQ(s.faults->size(), 2u);  // 3..5 and 7..9, each one fault
+  EXPECT_EQ((*s.faults)[0].kind, "implausible");
+  EXPECT_EQ((*s.faults)[0].detail,
+            "sensor packet 3: imu_orientation has norm 0, outside 1 +- 0.05");
+  EXPECT_DOUBLE_EQ((*s.faults)[0].duration_s, 0.003);
+  EXPECT_FALSE((*s.faults)[1].open);
+}
+
+// A robot that restarts (its sequence back to 1, answering the newest
+// command) is taken up: no timeout, damping for restart_hold, then run;
+// the controller's sequence and time go on.
+TEST(MarloHardwareIoTest, LockStepTakesUpARestartedRobot) {
+  LoopbackRobot robot([](const CommandPacket& c, const UdpAddress&) {
+    const std::uint64_t k = c.sequence;
+    SensorPacket p = MakeSensor(k <= 5 ? 100 + k : k - 5, k);
+    if (k > 5) p.message.time = 1e-3 * static_cast<double>(k - 5);  // its clock restarted too
+    return std::vector<Bytes>{EncodeSensorPacket(p)};
+  });
+  MarloHardwareIoConfig config = ConfigFor(robot, HardwareClock::kLockStep);
+  config.restart_hold = 0.0025;
+  Rig rig(config, Torque({1, 1, 1, 1, 1, 1}));
+  rig.simulator->Initialize();
+  const double before = MakeSensor(105, 5).message.time;
+  rig.simulator->AdvanceTo(0.0055);
+  EXPECT_EQ(rig.sensors().sequence, 105u);
+  rig.simulator->AdvanceTo(0.0105);  // commands 6..10: the robot's packets 1..5
+  const HardwareStatus& s = rig.status();
+  EXPECT_EQ(s.restarts, 1u);
+  EXPECT_EQ(s.out_of_order, 0u);
+  EXPECT_EQ(s.last_sensor_sequence, 5u);
+  EXPECT_EQ(rig.sensors().sequence, 110u);
+  EXPECT_DOUBLE_EQ(rig.sensors().time, before + 5e-3);
+  const std::vector<CommandPacket> commands = robot.commands();
+  ASSERT_EQ(commands.size(), 11u);
+  EXPECT_EQ(commands[6].mode, CommandMode::kRun);      // sent before the restart was seen
+  EXPECT_EQ(commands[7].mode, CommandMode::kDamping);  // the hold: 7 and 8 ms
+  EXPECT_EQ(commands[8].mode, CommandMode::kDamping);
+  EXPECT_EQ(commands[9].mode, CommandMode::kRun);
+  ASSERT_TRUE(s.faults);
+  ASSERT_EQ(s.faults->size(), 1u);
+  EXPECT_EQ((*s.faults)[0].kind, "robot_restart");
+  EXPECT_THAT((*s.faults)[0].detail, HasSubstr("sensor sequence went back from 105 to 1"));
+}
+
+// Real time: the restarted robot's stream is taken up (not counted out of
+// order to the end).
+TEST(MarloHardwareIoTest, RealTimeTakesUpARestartedRobot) {
+  LoopbackRobot robot([](const CommandPacket& c, const UdpAddress&) {
+    return c.sequence == 0 ? AnswerWith(500, 0) : std::vector<Bytes>{};
+  });
+  std::atomic<std::int64_t> now_ns{1'000'000'000};
+  MarloHardwareIoConfig config = ConfigFor(robot, HardwareClock::kRealTime);
+  config.restart_hold = 0.0015;
+  config.now = [&] {
+    return std::chrono::steady_clock::time_point(std::chrono::nanoseconds(now_ns.load()));
+  };
+  Rig rig(config, Torque({1, 1, 1, 1, 1, 1}));
+  rig.simulator->Initialize();
+  robot.WaitForCommands(1);
+  for (std::uint64_t k = 1; k <= 6; ++k) {
+    // The restarted robot answers the block's newest command with 1, 2, ...
+    robot.Send(EncodeSensorPacket(MakeSensor(k, k == 1 ? 1 : k - 1)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    now_ns += 1'000'000;
+    rig.simulator->AdvanceTo(1e-3 * static_cast<double>(k) + 5e-4);
+  }
+  const HardwareStatus& s = rig.status();
+  EXPECT_EQ(s.restarts, 1u);
+  EXPECT_EQ(s.out_of_order, 0u);
+  EXPECT_EQ(s.packets_accepted, 7u);
+  EXPECT_FALSE(s.stale);
+  EXPECT_EQ(s.last_mode, CommandMode::kRun);
+  EXPECT_EQ(rig.sensors().sequence, 506u);
+}
+
+// After a lock-step timeout the status has everything the failing update
+// sent and received; SafeStop still damps, then sends estop.
+TEST(MarloHardwareIoTest, LockStepTimeoutKeepsItsCountersAndStopsSafely) {
+  LoopbackRobot robot([](const CommandPacket& c, const UdpAddress&) {
+    if (c.sequence <= 2) return AnswerWith(c.sequence + 1, c.sequence);
+    if (c.sequence == 3) return AnswerWith(1, 0);  // old: counted out of order
+    return std::vector<Bytes>{};
+  });
+  MarloHardwareIoConfig config = ConfigFor(robot, HardwareClock::kLockStep);
+  config.reply_timeout = 0.02;
+  config.retries = 1;
+  std::vector<std::string> ended;
+  config.on_fault_end = [&](const FaultRecord& f) { ended.push_back(f.kind); };
+  Rig rig(config, Torque({1, 1, 1, 1, 1, 1}));
+  rig.simulator->Initialize();
+  EXPECT_THROW(rig.simulator->AdvanceTo(0.0035), std::runtime_error);
+  Context& context = rig.simulator->get_mutable_context();
+  HardwareStatus s = rig.block.CurrentStatus(context);
+  EXPECT_EQ(s.commands_sent, 5u);  // connect, 1, 2, 3 and its re-send
+  EXPECT_EQ(s.out_of_order, 2u);   // the old packet, after 3 and after its re-send
+  EXPECT_EQ(s.datagrams_received, 5u);
+  ASSERT_TRUE(s.faults);
+  EXPECT_EQ(s.faults->back().kind, "lockstep_timeout");
+
+  const SafeStopReport report = rig.block.SafeStop(&context, 0.003, "lock-step timeout", 2);
+  EXPECT_EQ(report.damping_commands, 3u);
+  EXPECT_EQ(report.estop_commands, 2u);
+  EXPECT_FALSE(report.estop_acknowledged);
+  EXPECT_EQ(report.error, "");
+  const std::vector<CommandPacket> commands = robot.WaitForCommands(10);
+  ASSERT_EQ(commands.size(), 10u);
+  for (std::size_t k = 5; k < 8; ++k) {
+    EXPECT_EQ(commands[k].mode, CommandMode::kDamping);
+    EXPECT_EQ(commands[k].sequence, k - 1);  // new numbers after the failed 3
+  }
+  EXPECT_EQ(commands[8].mode, CommandMode::kEstop);
+  EXPECT_EQ(commands[9].mode, CommandMode::kEstop);
+  s = rig.block.CurrentStatus(context);
+  EXPECT_EQ(s.commands_sent, 10u);
+  EXPECT_EQ(s.last_mode, CommandMode::kEstop);
+  EXPECT_EQ(s.faults->back().kind, "stop");
+  EXPECT_FALSE(s.faults->back().open);
+  EXPECT_EQ(ended, (std::vector<std::string>{"lockstep_timeout", "stop"}));
+}
+
+TEST(MarloHardwareIoTest, SafeStopAfterARunDampsThenEstopsAndIsAnswered) {
+  LoopbackRobot robot([](const CommandPacket& c, const UdpAddress&) {
+    return AnswerWith(c.sequence + 1, c.sequence);
+  });
+  Rig rig(ConfigFor(robot, HardwareClock::kLockStep), Torque({5, 5, 3, 5, 5, 3}));
+  rig.simulator->Initialize();
+  rig.simulator->AdvanceTo(0.0035);
+  const SafeStopReport report =
+      rig.block.SafeStop(&rig.simulator->get_mutable_context(), 0.004, "end of the run");
+  EXPECT_EQ(report.damping_commands, 4u);
+  EXPECT_EQ(report.estop_commands, 1u);
+  EXPECT_TRUE(report.estop_acknowledged);
+  const std::vector<CommandPacket> commands = robot.commands();
+  ASSERT_EQ(commands.size(), 9u);
+  EXPECT_EQ(commands[3].mode, CommandMode::kRun);
+  for (std::size_t k = 4; k < 8; ++k) {
+    EXPECT_EQ(commands[k].mode, CommandMode::kDamping);
+    EXPECT_EQ(commands[k].motor_torque, (std::array<double, 6>{}));
+  }
+  EXPECT_EQ(commands[8].mode, CommandMode::kEstop);
+  EXPECT_EQ(commands[8].sequence, 8u);
 }
 
 }  // namespace

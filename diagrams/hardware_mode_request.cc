@@ -1,0 +1,24 @@
+#include "diagrams/hardware_mode_request.h"
+
+#include "systems/controllers/gait_supervisor.h"
+
+namespace marlo::diagrams {
+
+HardwareModeRequest::HardwareModeRequest(std::string name) : LeafSystem(std::move(name)) {
+  DeclareAbstractInputPort<systems::SupervisorStatus>("supervisor_status");
+  DeclareAbstractOutputPort<systems::CommandRequest>(
+      "mode_request", systems::CommandRequest{},
+      [this](const systems::Context& context, systems::CommandRequest* out) {
+        const auto& supervisor = get_input_port(0).Eval<systems::SupervisorStatus>(context);
+        *out = {};
+        if (supervisor.mode != systems::ControllerMode::kWalk) {
+          out->mode = systems::CommandMode::kDamping;
+          out->kind = "controller_safe_mode";
+          out->reason = supervisor.reason.empty() ? "the supervisor is not walking"
+                                                  : "supervisor: " + supervisor.reason;
+        }
+      },
+      systems::DirectFeedthrough::All());
+}
+
+}  // namespace marlo::diagrams
