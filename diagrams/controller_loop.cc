@@ -10,10 +10,13 @@ ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
                                  const std::vector<SpeedSegment>& speed_profile, double log_period,
                                  std::shared_ptr<const plants::Terrain> terrain,
                                  const systems::OutputPort& sensors,
-                                 const systems::InputPort& motor_torque) {
+                                 const systems::InputPort& motor_torque,
+                                 std::function<systems::OperatorCommand(double)> live_command) {
   ControllerLoop loop;
   loop.controller = builder.AddSystem(MakeWalkingController(controller));
-  loop.operator_source = builder.AddSystem<OperatorCommandSource>(speed_profile);
+  loop.operator_source = live_command
+                             ? builder.AddSystem<OperatorCommandSource>(std::move(live_command))
+                             : builder.AddSystem<OperatorCommandSource>(speed_profile);
   loop.log_row = builder.AddSystem<WalkingLogVector>(std::move(terrain), 0.35);
   loop.log = builder.AddSystem<systems::VectorLogSink>(
       "log", static_cast<int>(WalkingLogColumns().size()), log_period, WalkingLogColumns());

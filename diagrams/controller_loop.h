@@ -12,6 +12,7 @@
 //                       |  control_state, motor_torque --------^
 //                       +--> supervisor_status (exported)
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -35,12 +36,14 @@ struct ControllerLoop {
 
 // Adds the blocks to `builder` and connects them to `sensors` and
 // `motor_torque`; exports "supervisor_status". `terrain` may be null (no
-// terrain column in the log).
+// terrain column in the log). `live_command`, when set, is the operator
+// instead of `speed_profile` (an operator console).
 ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
                                  const WalkingControllerConfig& controller,
                                  const std::vector<SpeedSegment>& speed_profile, double log_period,
                                  std::shared_ptr<const plants::Terrain> terrain,
                                  const systems::OutputPort& sensors,
-                                 const systems::InputPort& motor_torque);
+                                 const systems::InputPort& motor_torque,
+                                 std::function<systems::OperatorCommand(double)> live_command = {});
 
 }  // namespace marlo::diagrams

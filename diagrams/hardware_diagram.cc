@@ -56,11 +56,11 @@ HardwareDiagram MakeHardwareDiagram(const HardwareDiagramConfig& config) {
   }
   auto* hardware = builder.AddSystem<MarloHardwareIo>(hardware_config);
   // The controller's connections are the simulation's (controller_loop.h).
-  const ControllerLoop loop =
-      AddControllerLoop(builder, config.controller, config.speed_profile, config.log_period,
-                        nullptr, hardware->sensors_output(), hardware->motor_torque_input());
+  const ControllerLoop loop = AddControllerLoop(
+      builder, config.controller, config.speed_profile, config.log_period, nullptr,
+      hardware->sensors_output(), hardware->motor_torque_input(), config.operator_command);
   builder.ExportOutput(hardware->hardware_status_output(), "hardware_status");
-  auto* request = builder.AddSystem<HardwareModeRequest>();
+  auto* request = builder.AddSystem<HardwareModeRequest>(config.operator_request);
   builder.Connect(loop.controller->GetOutputPort("supervisor_status"), request->get_input_port(0));
   builder.Connect(request->get_output_port(0), hardware->mode_request_input());
   auto* hardware_row = builder.AddSystem<HardwareLogVector>();

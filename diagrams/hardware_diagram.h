@@ -19,6 +19,7 @@
 // pose, v_hip, terrain_under_torso) is NaN, q_/dq_ are the encoders as the
 // controller's estimate last read them, push is 0 (walking_log_vector.h).
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct HardwareDiagramConfig {
   // When hardware.limits has no motor ranges: the URDF's joint ranges
   // widened by this (rad).
   double joint_range_margin = 0.2;
+  // A live operator (an operator console): its command replaces the speed
+  // profile, and its request (damping, estop) goes to the block first.
+  std::function<systems::OperatorCommand(double)> operator_command;
+  std::function<systems::CommandRequest()> operator_request;
 };
 
 struct HardwareDiagram {

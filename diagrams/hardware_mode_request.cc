@@ -4,13 +4,19 @@
 
 namespace marlo::diagrams {
 
-HardwareModeRequest::HardwareModeRequest(std::string name) : LeafSystem(std::move(name)) {
+HardwareModeRequest::HardwareModeRequest(std::function<systems::CommandRequest()> operator_request,
+                                         std::string name)
+    : LeafSystem(std::move(name)), operator_request_(std::move(operator_request)) {
   DeclareAbstractInputPort<systems::SupervisorStatus>("supervisor_status");
   DeclareAbstractOutputPort<systems::CommandRequest>(
       "mode_request", systems::CommandRequest{},
       [this](const systems::Context& context, systems::CommandRequest* out) {
         const auto& supervisor = get_input_port(0).Eval<systems::SupervisorStatus>(context);
         *out = {};
+        if (operator_request_) {
+          *out = operator_request_();
+          if (out->mode != systems::CommandMode::kRun) return;
+        }
         if (supervisor.mode != systems::ControllerMode::kWalk) {
           out->mode = systems::CommandMode::kDamping;
           out->kind = "controller_safe_mode";

@@ -6,10 +6,14 @@
 // instead of receiving the tracker's torques computed from data the
 // controller no longer trusts (zero torques when its estimate is invalid).
 //
-//   supervisor_status (SupervisorStatus) --> +--------------------+
+//   supervisor_status (SupervisorStatus) --> +---------------------+
 //                                            | HardwareModeRequest | --> mode_request
-//                                            (CommandRequest)
-//                                            +--------------------+
+//                                            +---------------------+     (CommandRequest)
+//
+// An operator's request (an operator console), when given, comes first: its
+// estop, then its damping, then the supervisor's safe mode.
+
+#include <functional>
 
 #include "systems/framework/leaf_system.h"
 #include "systems/hardware/marlo_hardware_io.h"
@@ -18,7 +22,11 @@ namespace marlo::diagrams {
 
 class HardwareModeRequest final : public systems::LeafSystem {
  public:
-  explicit HardwareModeRequest(std::string name = "mode_request");
+  explicit HardwareModeRequest(std::function<systems::CommandRequest()> operator_request = {},
+                               std::string name = "mode_request");
+
+ private:
+  std::function<systems::CommandRequest()> operator_request_;
 };
 
 }  // namespace marlo::diagrams

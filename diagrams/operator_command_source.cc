@@ -31,7 +31,20 @@ OperatorCommandSource::OperatorCommandSource(const std::vector<SpeedSegment>& pr
       systems::DirectFeedthrough::None());
 }
 
+OperatorCommandSource::OperatorCommandSource(std::function<systems::OperatorCommand(double)> live,
+                                             std::string name)
+    : LeafSystem(std::move(name)), live_(std::move(live)) {
+  if (!live_) throw std::invalid_argument("OperatorCommandSource: the live operator is empty");
+  DeclareAbstractOutputPort<systems::OperatorCommand>(
+      "command", systems::OperatorCommand{},
+      [this](const systems::Context& context, systems::OperatorCommand* out) {
+        *out = live_(context.get_time());
+      },
+      systems::DirectFeedthrough::None());
+}
+
 double OperatorCommandSource::SpeedAt(double t) const {
+  if (live_) return live_(t).target_speed;
   std::size_t i = 0;
   while (i + 1 < starts_.size() && t >= starts_[i + 1]) ++i;
   return speeds_[i];

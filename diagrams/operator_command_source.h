@@ -1,11 +1,13 @@
 #pragma once
 // OperatorCommandSource: a scripted operator, the commanded speed held
-// piecewise constant over time.
+// piecewise constant over time; or a live one (an operator console), whose
+// command is read at each evaluation.
 //
 //   +-----------------------+
 //   | OperatorCommandSource | ---> command (OperatorCommand)
 //   +-----------------------+
 
+#include <functional>
 #include <vector>
 
 #include "systems/framework/leaf_system.h"
@@ -20,10 +22,14 @@ class OperatorCommandSource final : public systems::LeafSystem {
   // Segments sorted by start; before the first start its speed applies.
   explicit OperatorCommandSource(const std::vector<SpeedSegment>& profile,
                                  std::string name = "operator");
+  // The live operator: `live(t)` is the command at time t.
+  explicit OperatorCommandSource(std::function<systems::OperatorCommand(double)> live,
+                                 std::string name = "operator");
   double SpeedAt(double t) const;
 
  private:
   std::vector<double> starts_, speeds_;
+  std::function<systems::OperatorCommand(double)> live_;
 };
 
 }  // namespace marlo::diagrams

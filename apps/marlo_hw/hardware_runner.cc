@@ -11,6 +11,7 @@
 #include "diagrams/walking_log_vector.h"
 #include "systems/analysis/simulator.h"
 #include "systems/controllers/gait_supervisor.h"
+#include "systems/estimators/control_state.h"
 #include "systems/framework/atomic_file.h"
 #include "systems/framework/graphviz.h"
 
@@ -127,9 +128,21 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
   // the robot's answers are.
   simulator.set_target_realtime_rate(lockstep ? 0.0 : 1.0);
   const std::atomic<bool>* interrupt = options.interrupt;
-  simulator.set_monitor([interrupt](const systems::Context&) {
+  double next_status = 0;
+  simulator.set_monitor([&](const systems::Context& root) {
     if (interrupt != nullptr && interrupt->load()) {
       return systems::MonitorStatus::Stop("interrupted");
+    }
+    if (options.on_status && root.get_time() >= next_status) {
+      next_status = root.get_time() + options.status_period;
+      const auto& supervisor =
+          hw.diagram->GetOutputPort("supervisor_status").Eval<systems::SupervisorStatus>(root);
+      const auto& state =
+          hw.controller->GetOutputPort("control_state")
+              .Eval<systems::ControlState>(hw.diagram->GetSubsystemContext(*hw.controller, root));
+      options.on_status(
+          hw.diagram->GetOutputPort("hardware_status").Eval<systems::HardwareStatus>(root),
+          ModeName(supervisor.mode), state.previous_step_speed);
     }
     return systems::MonitorStatus::Continue();
   });

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +33,13 @@ struct HardwareRunOptions {
   // sent while the run commands it.
   bool benchmark = false;
   int ping_count = 1000;
-  double stop_damping_s = 0.5;                   // damping before the estop, on every way out
+  double stop_damping_s = 0.5;  // damping before the estop, on every way out
+  // Called every status_period of robot time (the operator's status line):
+  // the block's status, the supervisor's mode and the last step's speed.
+  std::function<void(const systems::HardwareStatus&, const std::string& supervisor_mode,
+                     double v_measured)>
+      on_status;
+  double status_period = 0.2;                    // s
   const std::atomic<bool>* interrupt = nullptr;  // set (e.g. on SIGINT) to stop at the next step
 };
 

@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "apps/marlo_hw/hardware_runner.h"
+#include "apps/marlo_hw/operator_console.h"
 #include "apps/marlo_sim/controller_scenario.h"
 
 namespace {
@@ -77,6 +79,13 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ms", watchdog_ms, "stale sensor data after this many ms: damping")
       ->check(InRange(0, 10000, true, "ms"))
       ->capture_default_str();
+  bool console = false;
+  std::string operator_udp;
+  app.add_flag("--console", console,
+               "operator keys from this terminal (w walk, s stand, +/- speed, d damping, "
+               "e/space e-stop, q quit) and a live status line");
+  app.add_option("--operator-udp", operator_udp,
+                 "HOST:PORT to take operator messages on (\"MRLO-OP 1 walk\", ...)");
   app.add_flag("--benchmark", benchmark,
                "advance one period at a time; tick and round-trip p50/p99 in the summary");
   // Exit status (docs/hardware.md): 0 the run ended normally (and --help),
@@ -111,15 +120,43 @@ int main(int argc, char** argv) {
     options.config.hardware.clock = lockstep ? marlo::systems::HardwareClock::kLockStep
                                              : marlo::systems::HardwareClock::kRealTime;
     options.config.hardware.watchdog_timeout = 1e-3 * watchdog_ms;
-    options.config.hardware.on_fault_end = [](const marlo::systems::FaultRecord& fault) {
-      std::cerr << "marlo-hw: " << marlo::hw::FaultToLine(fault) << std::endl;
+    // With the status line on, a fault line first clears it.
+    const bool status_line = console || !operator_udp.empty();
+    options.config.hardware.on_fault_end = [status_line](const marlo::systems::FaultRecord& fault) {
+      std::cerr << (status_line ? "\r\x1b[K" : "") << "marlo-hw: " << marlo::hw::FaultToLine(fault)
+                << std::endl;
     };
     options.stop_damping_s = stop_damping;
+    // The operator console replaces the speed profile (docs/hardware.md).
+    std::unique_ptr<marlo::hw::OperatorConsole> operator_console;
+    if (console || !operator_udp.empty()) {
+      operator_console = std::make_unique<marlo::hw::OperatorConsole>(
+          options.config.speed_profile.front().speed, &g_interrupted);
+      if (console) operator_console->StartKeyboard(0);
+      if (!operator_udp.empty()) {
+        operator_console->StartUdp(operator_udp);
+        std::cerr << "marlo-hw: operator messages on "
+                  << operator_console->udp_address()->ToString() << "\n";
+      }
+      marlo::hw::OperatorConsole* live = operator_console.get();
+      options.config.operator_command = [live](double) { return live->Command(); };
+      options.config.operator_request = [live] { return live->Request(); };
+      options.on_status = [live](const marlo::systems::HardwareStatus& hardware,
+                                 const std::string& mode, double v_measured) {
+        std::cerr << "\r"
+                  << marlo::hw::OperatorStatusLine(live->state(), mode, v_measured, hardware)
+                  << "\x1b[K" << std::flush;
+      };
+    }
     options.duration = duration;
     options.out_dir = out_dir;
     options.benchmark = benchmark;
     options.interrupt = &g_interrupted;
     const marlo::hw::HardwareRunResult result = marlo::hw::RunHardware(options);
+    if (operator_console) {
+      operator_console->Stop();
+      std::cerr << "\n";
+    }
     for (const auto& path : result.written)
       std::cerr << "marlo-hw: wrote " << path.string() << "\n";
     std::cout << marlo::hw::HardwareSummaryToLine(result.summary) << std::endl;

@@ -442,15 +442,18 @@ SafeStopReport MarloHardwareIo::SafeStop(Context* context, double damping_durati
   };
   Track(start_s, "stop", why, CommandMode::kDamping, &memory);
   const auto period = Micros(config_.period);
-  // Sends one command and takes what arrives for one period (lock-step:
-  // until the answer, at most one period); true when it was answered.
+  // Sends one command and takes what arrives until the next period's
+  // deadline (absolute, so a late wake-up does not add up; lock-step: until
+  // the answer, at most that); true when it was answered.
+  auto deadline = config_.now();
   const auto exchange = [&](CommandMode mode) {
     CommandPacket command;
     command.sequence = memory.next_command++;
     command.sensor_sequence = memory.status.last_sensor_sequence;
     command.mode = mode;
     Send(link, command, &memory);
-    const auto end = config_.now() + period;
+    deadline += period;
+    const auto end = std::max(deadline, config_.now());
     const bool lockstep = config_.clock == HardwareClock::kLockStep;
     while (config_.now() < end) {
       if (lockstep && memory.status.last_answered_command >= command.sequence) break;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "apps/marlo_hw/operator_console.h"
 #include "apps/marlo_robot_emulator/robot_emulator.h"
 #include "apps/marlo_sim/scenario.h"
 
@@ -164,6 +165,40 @@ TEST(HardwareRunnerTest, InterruptStopsTheRunAndSaysSo) {
   EXPECT_EQ(result.summary.stop.damping_commands, 10u);
   EXPECT_TRUE(result.summary.stop.estop_acknowledged);
   EXPECT_EQ(result.summary.hardware.last_mode, systems::CommandMode::kEstop);
+}
+
+// The operator console drives the run: its speed is the command, its
+// e-stop sends estop; the status line is called as the run goes.
+TEST(HardwareRunnerTest, OperatorConsoleCommandsTheRun) {
+  emulator::RobotEmulatorOptions emulator_options;
+  emulator_options.bind = "127.0.0.1:0";
+  emulator::RobotEmulator robot(PlanarWalk(), emulator_options);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { robot.Serve(stop); });
+  OperatorConsole console(0.8, nullptr);
+  ASSERT_EQ(console.HandleMessage("MRLO-OP 1 speed 0.35"), "");
+  HardwareRunOptions options = OptionsFor(robot.address().ToString(), {});
+  options.config.operator_command = [&](double) { return console.Command(); };
+  options.config.operator_request = [&] { return console.Request(); };
+  int lines = 0;
+  options.on_status = [&](const systems::HardwareStatus& hardware, const std::string& mode,
+                          double v) {
+    EXPECT_FALSE(OperatorStatusLine(console.state(), mode, v, hardware).empty());
+    ++lines;
+    if (lines == 2) console.HandleKey('e');  // at t = 0.2 s
+  };
+  const HardwareRunResult result = RunHardware(options);
+  stop = true;
+  serving.join();
+  EXPECT_EQ(lines, 2);  // t = 0 and 0.2 s
+  const std::vector<std::string> columns = diagrams::WalkingLogColumns();
+  const auto v_cmd = std::find(columns.begin(), columns.end(), "v_cmd") - columns.begin();
+  EXPECT_DOUBLE_EQ(result.log.values[100][v_cmd], 0.35);
+  EXPECT_EQ(result.hardware_log.values[100][0], 0.0);    // run
+  EXPECT_EQ(result.hardware_log.values.back()[0], 2.0);  // estop
+  ASSERT_FALSE(result.summary.faults.empty());
+  EXPECT_EQ(result.summary.faults.front().kind, "operator_estop");
+  EXPECT_NEAR(result.summary.faults.front().start_s, 0.2, 0.0015);
 }
 
 // The robot's program links no simulation code (libsvm comes with the
