@@ -110,7 +110,18 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
                                 std::to_string(options.duration));
   }
   const bool lockstep = options.config.hardware.clock == systems::HardwareClock::kLockStep;
-  diagrams::HardwareDiagram hw = diagrams::MakeHardwareDiagram(options.config);
+  // The loop's timing: the wall time at each update (real time only).
+  std::vector<std::chrono::steady_clock::time_point> update_times;
+  diagrams::HardwareDiagramConfig config = options.config;
+  if (!lockstep && !options.benchmark) {
+    update_times.reserve(static_cast<std::size_t>(options.duration / config.controller.period) +
+                         16);
+    config.hardware.on_update = [&update_times, previous = config.hardware.on_update] {
+      update_times.push_back(std::chrono::steady_clock::now());
+      if (previous) previous();
+    };
+  }
+  diagrams::HardwareDiagram hw = diagrams::MakeHardwareDiagram(config);
   HardwareRunResult result;
   HardwareRunSummary& summary = result.summary;
   summary.robot = options.config.hardware.robot;
@@ -225,6 +236,22 @@ HardwareRunResult RunHardware(const HardwareRunOptions& options) {
     summary.tick_p50_us = NearestRank(tick_us, 0.50);
     summary.tick_p99_us = NearestRank(tick_us, 0.99);
   }
+  if (update_times.size() > 2) {
+    const double period_us = 1e6 * options.config.controller.period;
+    std::vector<double> jitter;
+    long missed = 0;
+    for (std::size_t k = 1; k < update_times.size(); ++k) {
+      const double dt =
+          std::chrono::duration<double, std::micro>(update_times[k] - update_times[k - 1]).count();
+      jitter.push_back(std::abs(dt - period_us));
+      missed += std::max(0L, std::lround(dt / period_us) - 1);
+    }
+    summary.period_jitter_p50_us = NearestRank(jitter, 0.50);
+    summary.period_jitter_p99_us = NearestRank(jitter, 0.99);
+    summary.period_jitter_p999_us = NearestRank(jitter, 0.999);
+    summary.period_jitter_max_us = *std::max_element(jitter.begin(), jitter.end());
+    summary.missed_periods = missed;
+  }
   if (!round_trip_us.empty()) {
     summary.round_trip_p50_us = NearestRank(round_trip_us, 0.50);
     summary.round_trip_p99_us = NearestRank(round_trip_us, 0.99);
@@ -293,6 +320,11 @@ std::string HardwareSummaryToJson(const HardwareRunSummary& s) {
   optional("round_trip_p99_us", s.round_trip_p99_us);
   optional("ping_p50_us", s.ping_p50_us);
   optional("ping_p99_us", s.ping_p99_us);
+  optional("period_jitter_p50_us", s.period_jitter_p50_us);
+  optional("period_jitter_p99_us", s.period_jitter_p99_us);
+  optional("period_jitter_p999_us", s.period_jitter_p999_us);
+  optional("period_jitter_max_us", s.period_jitter_max_us);
+  if (s.missed_periods) j["missed_periods"] = *s.missed_periods;
   j["error"] = s.error;
   return j.dump(2);
 }
@@ -313,6 +345,11 @@ std::string HardwareSummaryToLine(const HardwareRunSummary& s) {
   }
   if (s.ping_p50_us)
     line << ", ping p50 " << *s.ping_p50_us << " us p99 " << *s.ping_p99_us << " us";
+  if (s.period_jitter_p50_us) {
+    line << ", period jitter p50 " << *s.period_jitter_p50_us << " us p99 "
+         << *s.period_jitter_p99_us << " us p99.9 " << *s.period_jitter_p999_us << " us max "
+         << *s.period_jitter_max_us << " us, missed periods " << *s.missed_periods;
+  }
   if (!s.error.empty()) line << ", error: " << s.error;
   return line.str();
 }

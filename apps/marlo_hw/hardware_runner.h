@@ -62,6 +62,13 @@ struct HardwareRunSummary {
   // --benchmark: the protocol's own round trip, connect request to answer
   // (the robot answers it without stepping), before the run.
   std::optional<double> ping_p50_us, ping_p99_us;
+  // The control loop's timing (real time, without --benchmark): the wall
+  // interval between consecutive updates against the period, |dt - period|
+  // percentiles, and missed periods (an interval of n periods, n >= 2
+  // rounded, misses n - 1).
+  std::optional<double> period_jitter_p50_us, period_jitter_p99_us, period_jitter_p999_us,
+      period_jitter_max_us;
+  std::optional<long> missed_periods;
   std::string error;  // empty when the run ended normally
 };
 

@@ -1,10 +1,15 @@
 // marlo-hw: the walking controller against the robot (or
 // marlo-robot-emulator) through the hardware I/O block; writes DIR/log.csv,
 // DIR/diagram.dot and DIR/summary.json (docs/hardware.md).
+#include <sched.h>
+#include <sys/mman.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -46,6 +51,24 @@ CLI::Validator InRange(double lo, double hi, bool open_low, const std::string& u
       "NUMBER in " + range + " " + unit);
 }
 
+// SCHED_FIFO and locked memory where permitted; says what it got.
+void RequestRealtimePriority(int priority) {
+  sched_param param{};
+  param.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) {
+    std::cerr << "marlo-hw: --realtime-priority: SCHED_FIFO priority " << priority << "\n";
+  } else {
+    std::cerr << "marlo-hw: --realtime-priority: SCHED_FIFO not permitted (" << std::strerror(errno)
+              << "): running at the normal priority\n";
+  }
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+    std::cerr << "marlo-hw: --realtime-priority: memory locked (mlockall)\n";
+  } else {
+    std::cerr << "marlo-hw: --realtime-priority: mlockall not permitted (" << std::strerror(errno)
+              << "): memory may be paged\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,6 +102,10 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ms", watchdog_ms, "stale sensor data after this many ms: damping")
       ->check(InRange(0, 10000, true, "ms"))
       ->capture_default_str();
+  bool realtime_priority = false;
+  app.add_flag(
+      "--realtime-priority", realtime_priority,
+      "run the control loop under SCHED_FIFO (priority 80) with mlockall, where permitted");
   bool console = false;
   std::string operator_udp;
   app.add_flag("--console", console,
@@ -105,6 +132,7 @@ int main(int argc, char** argv) {
   }
 
   std::signal(SIGINT, OnInterrupt);
+  if (realtime_priority) RequestRealtimePriority(80);
   try {
     const marlo::sim::ControllerScenario scenario =
         marlo::sim::LoadControllerScenario(scenario_file, marlo::sim::DefaultModelsDir());

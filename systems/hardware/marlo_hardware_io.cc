@@ -365,6 +365,7 @@ void MarloHardwareIo::ApplyFaults(const Context& context, double now_s, CommandP
 }
 
 void MarloHardwareIo::Update(const Context& context, State* next) const {
+  if (config_.on_update) config_.on_update();
   Link& link = GetLink(context);
   Memory memory = context.get_abstract_state<Memory>(memory_index_);
   try {

@@ -143,6 +143,8 @@ struct MarloHardwareIoConfig {
   SensorLimits limits;
   // Called when a fault ends (and by SafeStop for those still open).
   std::function<void(const FaultRecord&)> on_fault_end;
+  // Called at the start of every periodic update (the loop's timing).
+  std::function<void()> on_update;
   // The wall clock of the watchdog and the latency figures; tests replace it.
   std::function<std::chrono::steady_clock::time_point()> now = std::chrono::steady_clock::now;
 };

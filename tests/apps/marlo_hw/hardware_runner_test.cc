@@ -201,6 +201,34 @@ TEST(HardwareRunnerTest, OperatorConsoleCommandsTheRun) {
   EXPECT_NEAR(result.summary.faults.front().start_s, 0.2, 0.0015);
 }
 
+// Real time: the loop's timing is measured (figures, not assertions on
+// them: the machine is shared), and the run ends in damping and estop.
+TEST(HardwareRunnerTest, RealTimeRunMeasuresThePeriodJitter) {
+  emulator::RobotEmulatorOptions emulator_options;
+  emulator_options.bind = "127.0.0.1:0";
+  emulator_options.lockstep = false;
+  emulator::RobotEmulator robot(PlanarWalk(), emulator_options);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { robot.Serve(stop); });
+  HardwareRunOptions options = OptionsFor(robot.address().ToString(), {});
+  options.config.hardware.clock = systems::HardwareClock::kRealTime;
+  options.duration = 0.1;
+  const HardwareRunResult result = RunHardware(options);
+  stop = true;
+  serving.join();
+  const HardwareRunSummary& s = result.summary;
+  EXPECT_TRUE(s.started);
+  EXPECT_EQ(s.error, "");
+  ASSERT_TRUE(s.period_jitter_p50_us && s.period_jitter_p99_us && s.period_jitter_p999_us &&
+              s.period_jitter_max_us && s.missed_periods);
+  EXPECT_LE(*s.period_jitter_p50_us, *s.period_jitter_p99_us);
+  EXPECT_LE(*s.period_jitter_p99_us, *s.period_jitter_p999_us);
+  EXPECT_LE(*s.period_jitter_p999_us, *s.period_jitter_max_us);
+  EXPECT_GE(*s.missed_periods, 0);
+  EXPECT_EQ(s.hardware.last_mode, systems::CommandMode::kEstop);
+  EXPECT_NE(HardwareSummaryToJson(s).find("\"period_jitter_p999_us\""), std::string::npos);
+}
+
 // The robot's program links no simulation code (libsvm comes with the
 // learned policies' SVR regressor).
 TEST(MarloHwBinaryTest, LinksNoSimulator) {
