@@ -444,8 +444,9 @@ SafeStopReport MarloHardwareIo::SafeStop(Context* context, double damping_durati
   Track(start_s, "stop", why, CommandMode::kDamping, &memory);
   const auto period = Micros(config_.period);
   // Sends one command and takes what arrives until the next period's
-  // deadline (absolute, so a late wake-up does not add up; lock-step: until
-  // the answer, at most that); true when it was answered.
+  // deadline (absolute, so a late wake-up does not add up), but for half a
+  // period at least, so a late command still hears its answer (lock-step:
+  // until the answer, at most that); true when it was answered.
   auto deadline = config_.now();
   const auto exchange = [&](CommandMode mode) {
     CommandPacket command;
@@ -454,7 +455,7 @@ SafeStopReport MarloHardwareIo::SafeStop(Context* context, double damping_durati
     command.mode = mode;
     Send(link, command, &memory);
     deadline += period;
-    const auto end = std::max(deadline, config_.now());
+    const auto end = std::max(deadline, config_.now() + period / 2);
     const bool lockstep = config_.clock == HardwareClock::kLockStep;
     while (config_.now() < end) {
       if (lockstep && memory.status.last_answered_command >= command.sequence) break;
@@ -470,9 +471,14 @@ SafeStopReport MarloHardwareIo::SafeStop(Context* context, double damping_durati
       exchange(CommandMode::kDamping);
       ++report.damping_commands;
     }
+    // Any packet answering one of the estop commands acknowledges the estop
+    // (in real time the robot answers at its next tick, maybe after the next
+    // attempt went out).
+    const std::uint64_t first_estop = memory.next_command;
     for (int k = 0; k < std::max(1, estop_attempts) && !report.estop_acknowledged; ++k) {
-      report.estop_acknowledged = exchange(CommandMode::kEstop);
+      exchange(CommandMode::kEstop);
       ++report.estop_commands;
+      report.estop_acknowledged = memory.status.last_answered_command >= first_estop;
     }
   } catch (const std::exception& e) {
     report.error = e.what();

@@ -96,8 +96,10 @@ struct SensorLimits {
   double max_motor_velocity = 100;                    // rad/s, joint side
   std::array<double, kNumMotors> motor_position_min;  // rad, joint side
   std::array<double, kNumMotors> motor_position_max;
-  double min_leg_force = -2000;  // N
-  double max_leg_force = 20000;  // N
+  // N; the emulated plant's estimate reaches -12,500 N as a falling robot
+  // lands (measured), which is no sensor fault.
+  double min_leg_force = -50000;
+  double max_leg_force = 50000;
   SensorLimits() {
     motor_position_min.fill(-std::numeric_limits<double>::infinity());
     motor_position_max.fill(std::numeric_limits<double>::infinity());

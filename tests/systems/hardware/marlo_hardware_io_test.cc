@@ -485,7 +485,7 @@ TEST(SensorPlausibilityTest, NamesTheFieldAndTheLimit) {
   bad = m;
   bad.leg_force[1] = 1e6;
   EXPECT_EQ(CheckSensorPlausibility(bad, limits, 0.5),
-            "leg_force[1] is 1e+06 N, outside [-2000, 20000]");
+            "leg_force[1] is 1e+06 N, outside [-50000, 50000]");
   EXPECT_EQ(CheckSensorPlausibility(m, limits, 1.5), "time went back from 1.5 s to 1 s");
 }
 
