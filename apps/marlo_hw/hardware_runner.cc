@@ -50,7 +50,7 @@ int Column(const std::vector<std::string>& columns, const std::string& name) {
 // no plant step): the latency of the link and the robot's packet handling.
 std::vector<double> PingRoundTrips(const std::string& robot, int count) {
   const systems::UdpAddress to = systems::UdpAddress::Parse(robot, "robot");
-  systems::UdpSocket socket(systems::UdpAddress::Parse("0.0.0.0:0"));
+  systems::UdpSocket socket(systems::UdpAddress::Parse(to.is_ipv6 ? "[::]:0" : "0.0.0.0:0"));
   const std::vector<std::uint8_t> hello = systems::EncodeCommandPacket({});
   std::vector<double> us;
   for (int i = 0; i < count; ++i) {

@@ -45,7 +45,9 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   try {
     const marlo::sim::Scenario scenario = marlo::sim::LoadScenario(scenario_file);
-    options.bind = bind_host + ":" + std::to_string(port);
+    // An IPv6 address is written [ADDRESS]:PORT.
+    const bool ipv6 = bind_host.find(':') != std::string::npos && bind_host.front() != '[';
+    options.bind = (ipv6 ? "[" + bind_host + "]" : bind_host) + ":" + std::to_string(port);
     options.lockstep = !realtime;
     options.initial_speed = scenario.initial_speed;
     marlo::emulator::RobotEmulator emulator(marlo::sim::ToWalkingSimulationConfig(scenario),

@@ -98,6 +98,10 @@ MarloHardwareIo::MarloHardwareIo(const MarloHardwareIoConfig& config, std::strin
   const std::string what = "MarloHardwareIo '" + get_name() + "': ";
   robot_ = UdpAddress::Parse(config.robot, what + "robot");
   local_ = UdpAddress::Parse(config.local, what + "local");
+  // The default local address is IPv4's any; an IPv6 robot needs IPv6's.
+  if (robot_.is_ipv6 && !local_.is_ipv6 && config.local == MarloHardwareIoConfig{}.local) {
+    local_ = UdpAddress::Parse("[::]:0", what + "local");
+  }
   auto positive = [&](double value, const char* field) {
     if (!(value > 0) || !std::isfinite(value)) {
       throw std::invalid_argument(what + field + " must be a finite number > 0, got " +

@@ -132,8 +132,8 @@ struct CommandRequest {
 
 struct MarloHardwareIoConfig {
   std::string robot = "127.0.0.1:7700";  // HOST:PORT of the robot's command socket
-  std::string local = "0.0.0.0:0";       // where this block's socket binds
-  double period = 1e-3;                  // s, one command per period
+  std::string local = "0.0.0.0:0";  // where this block's socket binds ([::]:0 for an IPv6 robot)
+  double period = 1e-3;             // s, one command per period
   HardwareClock clock = HardwareClock::kRealTime;
   double watchdog_timeout = 0.020;  // s without a valid sensor packet -> stale, damping
   double reply_timeout = 0.5;       // s, lock-step: wait per attempt for the answer

@@ -229,6 +229,26 @@ TEST(HardwareRunnerTest, RealTimeRunMeasuresThePeriodJitter) {
   EXPECT_NE(HardwareSummaryToJson(s).find("\"period_jitter_p999_us\""), std::string::npos);
 }
 
+// The robot at an IPv6 address ([::1]:P), with the block's default local
+// address (IPv4's any, taken as IPv6's for an IPv6 robot).
+TEST(HardwareRunnerTest, Ipv6Robot) {
+  emulator::RobotEmulatorOptions emulator_options;
+  emulator_options.bind = "[::1]:0";
+  emulator::RobotEmulator robot(PlanarWalk(), emulator_options);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { robot.Serve(stop); });
+  HardwareRunOptions options = OptionsFor(robot.address().ToString(), {});
+  options.config.hardware.local = systems::MarloHardwareIoConfig{}.local;
+  options.duration = 0.05;
+  const HardwareRunResult result = RunHardware(options);
+  stop = true;
+  serving.join();
+  EXPECT_EQ(result.summary.robot.rfind("[::1]:", 0), 0u);
+  EXPECT_EQ(result.summary.error, "");
+  EXPECT_EQ(result.summary.hardware.packets_accepted, 50u + 11u);
+  EXPECT_TRUE(result.summary.stop.estop_acknowledged);
+}
+
 // The robot's program links no simulation code (libsvm comes with the
 // learned policies' SVR regressor).
 TEST(MarloHwBinaryTest, LinksNoSimulator) {

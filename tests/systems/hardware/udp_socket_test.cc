@@ -37,6 +37,32 @@ TEST(UdpAddressTest, BadTextNamesWhatAndTheText) {
             "robot: port '77x' in '127.0.0.1:77x' is not a number in 0-65535");
 }
 
+TEST(UdpAddressTest, ParsesIpv6InBrackets) {
+  const UdpAddress a = UdpAddress::Parse("[::1]:7700");
+  EXPECT_TRUE(a.is_ipv6);
+  EXPECT_EQ(a.port, 7700);
+  EXPECT_EQ(a.ipv6[15], 1);
+  EXPECT_EQ(a.ToString(), "[::1]:7700");
+  EXPECT_NE(a, UdpAddress::Parse("127.0.0.1:7700"));
+}
+
+TEST(UdpSocketTest, SendsAndReceivesOverIpv6Loopback) {
+  UdpSocket a(UdpAddress::Parse("[::1]:0"));
+  UdpSocket b(UdpAddress::Parse("[::1]:0"));
+  const std::vector<std::uint8_t> hello = {1, 2, 3};
+  a.SendTo(hello, b.local_address());
+  auto got = b.Receive(std::chrono::seconds(10));
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->bytes, hello);
+  EXPECT_EQ(got->from, a.local_address());
+  EXPECT_EQ(got->from.ToString().rfind("[::1]:", 0), 0u);
+  // A family mismatch is an error naming both addresses, not a silent drop.
+  UdpSocket v4(UdpAddress::Parse("127.0.0.1:0"));
+  EXPECT_THAT([&] { v4.SendTo(hello, b.local_address()); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  ::testing::HasSubstr("one is IPv4, the other IPv6")));
+}
+
 TEST(UdpSocketTest, SendsAndReceivesOverLoopback) {
   UdpSocket a(UdpAddress::Parse("127.0.0.1:0"));
   UdpSocket b(UdpAddress::Parse("127.0.0.1:0"));
