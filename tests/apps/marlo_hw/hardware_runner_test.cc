@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -227,6 +228,75 @@ TEST(HardwareRunnerTest, RealTimeRunMeasuresThePeriodJitter) {
   EXPECT_GE(*s.missed_periods, 0);
   EXPECT_EQ(s.hardware.last_mode, systems::CommandMode::kEstop);
   EXPECT_NE(HardwareSummaryToJson(s).find("\"period_jitter_p999_us\""), std::string::npos);
+}
+
+// Stale sensors in real time: a proxy between the block and the emulator
+// drops the robot's packets for 150 commands. With the block's watchdog at
+// 100 ms, the controller's own stale check (20 ticks) trips first; from
+// then on the commands are damping, never zero-torque run commands (limp).
+TEST(HardwareRunnerTest, StaleSensorsDampNeverLimp) {
+  emulator::RobotEmulatorOptions emulator_options;
+  emulator_options.bind = "127.0.0.1:0";
+  emulator_options.lockstep = false;
+  emulator::RobotEmulator robot(PlanarWalk(), emulator_options);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { robot.Serve(stop); });
+  systems::UdpSocket proxy(systems::UdpAddress::Parse("127.0.0.1:0"));
+  std::mutex mutex;
+  std::vector<systems::CommandPacket> commands;
+  constexpr std::uint64_t kGapStart = 150, kGapEnd = 300;  // command sequences
+  std::thread forwarding([&] {
+    std::optional<systems::UdpAddress> block;
+    std::uint64_t newest = 0;
+    while (!stop) {
+      auto d = proxy.Receive(std::chrono::milliseconds(10));
+      if (!d) continue;
+      if (d->from == robot.address()) {
+        const bool muted = newest >= kGapStart && newest < kGapEnd;
+        if (block && !muted) proxy.SendTo(d->bytes, *block);
+      } else {
+        block = d->from;
+        const auto command = systems::DecodeCommandPacket(d->bytes);
+        if (command.ok()) {
+          std::lock_guard lock(mutex);
+          commands.push_back(command.packet);
+          newest = std::max(newest, command.packet.sequence);
+        }
+        proxy.SendTo(d->bytes, robot.address());
+      }
+    }
+  });
+  HardwareRunOptions options = OptionsFor(proxy.local_address().ToString(), {});
+  options.config.hardware.clock = systems::HardwareClock::kRealTime;
+  options.config.hardware.watchdog_timeout = 0.100;
+  options.duration = 0.4;
+  const HardwareRunResult result = RunHardware(options);
+  stop = true;
+  serving.join();
+  forwarding.join();
+  ASSERT_EQ(result.summary.error, "");
+  std::lock_guard lock(mutex);
+  std::size_t first_damping = 0;
+  for (const systems::CommandPacket& c : commands) {
+    if (c.sequence < kGapStart || c.sequence >= kGapEnd) continue;
+    if (c.mode == systems::CommandMode::kDamping && first_damping == 0) first_damping = c.sequence;
+    if (first_damping != 0) {
+      EXPECT_NE(c.mode, systems::CommandMode::kRun) << "command " << c.sequence;
+    }
+    if (c.mode == systems::CommandMode::kRun) {
+      EXPECT_NE(c.motor_torque, (std::array<double, 6>{})) << "limp run command " << c.sequence;
+    }
+  }
+  ASSERT_NE(first_damping, 0u);
+  // The stale check counts ticks: 20 repeats, then one tick to the supervisor
+  // and the block; a packet already on its way may add one.
+  EXPECT_LE(first_damping - kGapStart, 25u);
+  bool safe_mode = false;
+  for (const systems::FaultRecord& f : result.summary.faults) {
+    safe_mode = safe_mode || (f.kind == "controller_safe_mode" &&
+                              f.detail.find("stale data") != std::string::npos);
+  }
+  EXPECT_TRUE(safe_mode);
 }
 
 // The robot at an IPv6 address ([::1]:P), with the block's default local
