@@ -12,11 +12,12 @@
 //                       |  control_state, motor_torque --------^
 //                       +--> supervisor_status (exported)
 
+#include <functional>
 #include <memory>
 #include <vector>
 
+#include "diagrams/speed_profile.h"
 #include "diagrams/walking_controller.h"
-#include "diagrams/walking_simulation.h"
 #include "plants/terrain/terrain.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/primitives/vector_log_sink.h"
@@ -35,12 +36,14 @@ struct ControllerLoop {
 
 // Adds the blocks to `builder` and connects them to `sensors` and
 // `motor_torque`; exports "supervisor_status". `terrain` may be null (no
-// terrain column in the log).
+// terrain column in the log). `live_command`, when set, is the operator
+// instead of `speed_profile` (an operator console).
 ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
                                  const WalkingControllerConfig& controller,
                                  const std::vector<SpeedSegment>& speed_profile, double log_period,
                                  std::shared_ptr<const plants::Terrain> terrain,
                                  const systems::OutputPort& sensors,
-                                 const systems::InputPort& motor_torque);
+                                 const systems::InputPort& motor_torque,
+                                 std::function<systems::OperatorCommand(double)> live_command = {});
 
 }  // namespace marlo::diagrams

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "diagrams/walking_simulation.h"
+#include "diagrams/speed_profile.h"
 
 namespace marlo::diagrams {
 
@@ -36,14 +36,30 @@ OperatorCommandSource::OperatorCommandSource(const std::vector<SpeedSegment>& pr
       systems::DirectFeedthrough::None());
 }
 
+OperatorCommandSource::OperatorCommandSource(std::function<systems::OperatorCommand(double)> live,
+                                             std::string name)
+    : LeafSystem(std::move(name)), live_(std::move(live)) {
+  if (!live_) throw std::invalid_argument("OperatorCommandSource: the live operator is empty");
+  DeclareAbstractOutputPort<systems::OperatorCommand>(
+      "command", systems::OperatorCommand{},
+      [this](const systems::Context& context, systems::OperatorCommand* out) {
+        *out = live_(context.get_time());
+      },
+      systems::DirectFeedthrough::None());
+}
+
 std::size_t OperatorCommandSource::SegmentAt(double t) const {
   std::size_t i = 0;
   while (i + 1 < starts_.size() && t >= starts_[i + 1]) ++i;
   return i;
 }
 
-double OperatorCommandSource::SpeedAt(double t) const { return speeds_[SegmentAt(t)]; }
+double OperatorCommandSource::SpeedAt(double t) const {
+  return live_ ? live_(t).target_speed : speeds_[SegmentAt(t)];
+}
 
-double OperatorCommandSource::HeadingAt(double t) const { return headings_[SegmentAt(t)]; }
+double OperatorCommandSource::HeadingAt(double t) const {
+  return live_ ? live_(t).target_heading : headings_[SegmentAt(t)];
+}
 
 }  // namespace marlo::diagrams
