@@ -18,6 +18,7 @@ marlo_add_library(marlo_systems
     analysis/simulator.cc
     primitives/adder.cc
     primitives/constant_vector_source.cc
+    primitives/csv_log_file.cc
     primitives/gain.cc
     primitives/low_pass_filter.cc
     primitives/multiplexer.cc

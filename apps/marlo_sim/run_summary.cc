@@ -78,9 +78,78 @@ std::optional<std::string> DetectFall(double torso_height_above_terrain,
   return std::nullopt;
 }
 
-RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::string>& columns,
-                        const std::vector<diagrams::SpeedSegment>& speed_profile,
-                        const RunInfo& info, const SummaryOptions& options) {
+RunSummaryAccumulator::RunSummaryAccumulator(std::vector<std::string> columns,
+                                             std::vector<diagrams::SpeedSegment> speed_profile,
+                                             SummaryOptions options)
+    : columns_(std::move(columns)),
+      profile_(std::move(speed_profile)),
+      options_(options),
+      segment_samples_(profile_.size(), 0),
+      sum_error_(profile_.size(), 0.0),
+      sum_squared_(profile_.size(), 0.0),
+      max_abs_error_(profile_.size(), 0.0) {}
+
+void RunSummaryAccumulator::Add(double t, const Eigen::VectorXd& v) {
+  if (!index_) {
+    const Columns column(columns_, static_cast<std::size_t>(v.size()));
+    Indices index{column("base_x"),     column("base_y"),
+                  column("base_z"),     column("base_qw"),
+                  column("base_qx"),    column("base_qy"),
+                  column("base_qz"),    column("step"),
+                  column("v_measured"), column("terrain_under_torso"),
+                  column("push_x"),     column("push_y"),
+                  column("push_z"),     {}};
+    for (const std::string& name : columns_) {
+      if (name.rfind("tau_", 0) == 0) index.torques.push_back(column(name));
+    }
+    index_ = std::move(index);
+    first_ = v;
+    first_time_ = t;
+  } else if (v.size() != first_.size()) {
+    throw std::invalid_argument("SummarizeRun: sample " + std::to_string(samples_) + " has size " +
+                                std::to_string(v.size()) + ", sample 0 has size " +
+                                std::to_string(first_.size()));
+  }
+  const Indices& i = *index_;
+  ++samples_;
+  last_ = v;
+  last_time_ = t;
+  const double height = v[i.base_z] - v[i.terrain];
+  const Eigen::Quaterniond orientation(v[i.qw], v[i.qx], v[i.qy], v[i.qz]);
+  min_height_ = std::min(min_height_, height);
+  if (orientation.coeffs().allFinite() && orientation.norm() > 0) {
+    const TorsoTilt tilt = TiltOf(orientation);
+    max_tilt_ = std::max({max_tilt_, std::abs(tilt.pitch_deg), std::abs(tilt.roll_deg)});
+  }
+  if (!fell_) {
+    if (auto fall = DetectFall(height, orientation, options_.fall)) {
+      fell_ = true;
+      fall_reason_ = *fall;
+      fall_time_ = t;
+    }
+  }
+  for (int index : i.torques) {
+    if (std::isfinite(v[index])) max_torque_ = std::max(max_torque_, std::abs(v[index]));
+  }
+  max_push_ = std::max(max_push_, Eigen::Vector3d(v[i.push_x], v[i.push_y], v[i.push_z]).norm());
+
+  // The segment holding t (the last one that started), counted after it settles.
+  for (std::size_t s = profile_.size(); s-- > 0;) {
+    if (t < profile_[s].start) continue;
+    if (t >= profile_[s].start + options_.settle_time && std::isfinite(v[i.v_measured])) {
+      const double error = v[i.v_measured] - profile_[s].speed;
+      ++segment_samples_[s];
+      sum_error_[s] += error;
+      sum_squared_[s] += error * error;
+      max_abs_error_[s] = std::max(max_abs_error_[s], std::abs(error));
+      total_squared_ += error * error;
+      ++speed_samples_;
+    }
+    break;
+  }
+}
+
+RunSummary RunSummaryAccumulator::Finish(const RunInfo& info) const {
   RunSummary summary;
   summary.duration_s = info.end_time;
   summary.realtime_factor = info.realtime_factor;
@@ -88,7 +157,7 @@ RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::st
   summary.stopped_by_monitor = info.stopped_by_monitor;
   summary.stop_reason = info.stop_reason;
   summary.error = info.error;
-  summary.log_samples = static_cast<int>(log.size());
+  summary.log_samples = static_cast<int>(samples_);
   summary.speed_rmse_mps = std::numeric_limits<double>::quiet_NaN();
   if (info.fall_detected) {
     summary.fell = true;
@@ -100,100 +169,56 @@ RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::st
     summary.fall_time_s = info.end_time;
   }
   // Segments of the commanded profile, clipped to the run.
-  for (std::size_t i = 0; i < speed_profile.size(); ++i) {
+  for (std::size_t i = 0; i < profile_.size(); ++i) {
     SegmentSummary segment;
-    segment.start = speed_profile[i].start;
-    segment.end = i + 1 < speed_profile.size() ? speed_profile[i + 1].start : info.end_time;
+    segment.start = profile_[i].start;
+    segment.end = i + 1 < profile_.size() ? profile_[i + 1].start : info.end_time;
     segment.end = std::max(segment.start, std::min(segment.end, info.end_time));
-    segment.commanded_speed = speed_profile[i].speed;
-    segment.counted_from = segment.start + options.settle_time;
+    segment.commanded_speed = profile_[i].speed;
+    segment.counted_from = segment.start + options_.settle_time;
     summary.segments.push_back(segment);
   }
   summary.min_torso_height_m = std::numeric_limits<double>::quiet_NaN();
-  if (log.size() == 0) return summary;
+  if (samples_ == 0) return summary;
 
-  const Columns column(columns, static_cast<std::size_t>(log.values.front().size()));
-  const int base_x = column("base_x"), base_y = column("base_y"), base_z = column("base_z");
-  const int qw = column("base_qw"), qx = column("base_qx"), qy = column("base_qy"),
-            qz = column("base_qz");
-  const int step = column("step"), v_measured = column("v_measured");
-  const int terrain = column("terrain_under_torso");
-  const int push_x = column("push_x"), push_y = column("push_y"), push_z = column("push_z");
-  std::vector<int> torques;
-  for (const std::string& name : columns) {
-    if (name.rfind("tau_", 0) == 0) torques.push_back(column(name));
-  }
-
-  std::vector<double> sum_error(summary.segments.size(), 0.0);
-  std::vector<double> sum_squared(summary.segments.size(), 0.0);
-  double total_squared = 0;
-  summary.min_torso_height_m = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < log.size(); ++k) {
-    const double t = log.times[k];
-    const Eigen::VectorXd& v = log.values[k];
-    if (v.size() != log.values.front().size()) {
-      throw std::invalid_argument("SummarizeRun: sample " + std::to_string(k) + " has size " +
-                                  std::to_string(v.size()) + ", sample 0 has size " +
-                                  std::to_string(log.values.front().size()));
-    }
-    const double height = v[base_z] - v[terrain];
-    const Eigen::Quaterniond orientation(v[qw], v[qx], v[qy], v[qz]);
-    summary.min_torso_height_m = std::min(summary.min_torso_height_m, height);
-    if (orientation.coeffs().allFinite() && orientation.norm() > 0) {
-      const TorsoTilt tilt = TiltOf(orientation);
-      summary.max_tilt_deg =
-          std::max({summary.max_tilt_deg, std::abs(tilt.pitch_deg), std::abs(tilt.roll_deg)});
-    }
-    if (!summary.fell) {
-      if (auto fall = DetectFall(height, orientation, options.fall)) {
-        summary.fell = true;
-        summary.fall_reason = *fall;
-        summary.fall_time_s = t;
-      }
-    }
-    for (int index : torques) {
-      if (std::isfinite(v[index]))
-        summary.max_motor_torque_nm = std::max(summary.max_motor_torque_nm, std::abs(v[index]));
-    }
-    summary.max_push_force_n =
-        std::max(summary.max_push_force_n, Eigen::Vector3d(v[push_x], v[push_y], v[push_z]).norm());
-
-    // The segment holding t (the last one that started), counted after it settles.
-    for (std::size_t s = summary.segments.size(); s-- > 0;) {
-      SegmentSummary& segment = summary.segments[s];
-      if (t < segment.start) continue;
-      if (t >= segment.counted_from && std::isfinite(v[v_measured])) {
-        const double error = v[v_measured] - segment.commanded_speed;
-        ++segment.samples;
-        sum_error[s] += error;
-        sum_squared[s] += error * error;
-        segment.max_abs_error_mps = std::max(segment.max_abs_error_mps, std::abs(error));
-        total_squared += error * error;
-        ++summary.speed_samples;
-      }
-      break;
-    }
+  const Indices& index = *index_;
+  summary.min_torso_height_m = min_height_;
+  summary.max_tilt_deg = max_tilt_;
+  summary.max_motor_torque_nm = max_torque_;
+  summary.max_push_force_n = max_push_;
+  if (!summary.fell && fell_) {
+    summary.fell = true;
+    summary.fall_reason = fall_reason_;
+    summary.fall_time_s = fall_time_;
   }
   for (std::size_t s = 0; s < summary.segments.size(); ++s) {
     SegmentSummary& segment = summary.segments[s];
+    segment.samples = segment_samples_[s];
+    segment.max_abs_error_mps = max_abs_error_[s];
     if (segment.samples > 0) {
-      segment.mean_error_mps = sum_error[s] / segment.samples;
-      segment.rmse_mps = std::sqrt(sum_squared[s] / segment.samples);
+      segment.mean_error_mps = sum_error_[s] / segment.samples;
+      segment.rmse_mps = std::sqrt(sum_squared_[s] / segment.samples);
     } else {
       segment.mean_error_mps = segment.rmse_mps = std::numeric_limits<double>::quiet_NaN();
     }
   }
-  if (summary.speed_samples > 0)
-    summary.speed_rmse_mps = std::sqrt(total_squared / summary.speed_samples);
+  summary.speed_samples = speed_samples_;
+  if (speed_samples_ > 0) summary.speed_rmse_mps = std::sqrt(total_squared_ / speed_samples_);
 
-  const Eigen::VectorXd& first = log.values.front();
-  const Eigen::VectorXd& last = log.values.back();
-  summary.distance_m = last[base_x] - first[base_x];
-  summary.lateral_drift_m = last[base_y] - first[base_y];
-  summary.steps = static_cast<int>(std::lround(last[step] - first[step]));
-  const double covered = log.times.back() - log.times.front();
+  summary.distance_m = last_[index.base_x] - first_[index.base_x];
+  summary.lateral_drift_m = last_[index.base_y] - first_[index.base_y];
+  summary.steps = static_cast<int>(std::lround(last_[index.step] - first_[index.step]));
+  const double covered = last_time_ - first_time_;
   summary.mean_speed_mps = covered > 0 ? summary.distance_m / covered : 0.0;
   return summary;
+}
+
+RunSummary SummarizeRun(const systems::VectorLog& log, const std::vector<std::string>& columns,
+                        const std::vector<diagrams::SpeedSegment>& speed_profile,
+                        const RunInfo& info, const SummaryOptions& options) {
+  RunSummaryAccumulator accumulator(columns, speed_profile, options);
+  for (std::size_t k = 0; k < log.size(); ++k) accumulator.Add(log.times[k], log.values[k]);
+  return accumulator.Finish(info);
 }
 
 std::string SummaryToJson(const RunSummary& summary, int indent) {

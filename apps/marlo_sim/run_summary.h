@@ -13,6 +13,7 @@
 // averages.
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -96,6 +97,44 @@ struct RunSummary {
   std::string error;  // empty when the run ended normally
   // --benchmark only: wall time of one control period of the closed loop.
   std::optional<double> tick_p50_us, tick_p99_us;
+};
+
+// The summary built one sample at a time, so a run of any length is
+// summarized without keeping its log (RunScenario streams it to disk).
+// Add throws std::invalid_argument naming a column that the log lacks or a
+// sample of the wrong size; `columns` as SummarizeRun's.
+class RunSummaryAccumulator {
+ public:
+  RunSummaryAccumulator(std::vector<std::string> columns,
+                        std::vector<diagrams::SpeedSegment> speed_profile,
+                        SummaryOptions options = {});
+  void Add(double time, const Eigen::VectorXd& values);
+  // The summary of the samples added so far and of what the simulator said.
+  RunSummary Finish(const RunInfo& info) const;
+  long samples() const { return samples_; }
+
+ private:
+  struct Indices {
+    int base_x, base_y, base_z, qw, qx, qy, qz, step, v_measured, terrain, push_x, push_y, push_z;
+    std::vector<int> torques;
+  };
+  std::vector<std::string> columns_;
+  std::vector<diagrams::SpeedSegment> profile_;
+  SummaryOptions options_;
+  std::optional<Indices> index_;  // set by the first sample
+  long samples_ = 0;
+  Eigen::VectorXd first_, last_;
+  double first_time_ = 0, last_time_ = 0;
+  // Per profile segment: counted samples, sums of errors and squares, max |error|.
+  std::vector<int> segment_samples_;
+  std::vector<double> sum_error_, sum_squared_, max_abs_error_;
+  double total_squared_ = 0;
+  int speed_samples_ = 0;
+  bool fell_ = false;
+  std::string fall_reason_;
+  double fall_time_ = -1;
+  double min_height_ = std::numeric_limits<double>::infinity();
+  double max_tilt_ = 0, max_torque_ = 0, max_push_ = 0;
 };
 
 // Throws std::invalid_argument naming a column that the log lacks or a

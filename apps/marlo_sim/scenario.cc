@@ -57,10 +57,17 @@ class Reader {
   }
 
   // Reports the keys of `map` (at `path`) that are not in `allowed`.
+  // Reports, too, a key given twice (YAML keeps one of them without a word).
   void CheckKeys(const YAML::Node& map, const std::string& path,
                  const std::set<std::string>& allowed) const {
+    std::map<std::string, YAML::Node> seen;
     for (const auto& entry : map) {
       const std::string key = entry.first.Scalar();
+      if (const auto first = seen.find(key); first != seen.end()) {
+        Fail(Join(path, key), entry.first,
+             "duplicated key (first given" + LineOf(first->second) + ")");
+      }
+      seen.emplace(key, entry.first);
       if (!allowed.count(key)) {
         std::string list;
         for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
@@ -391,6 +398,23 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   }
   if (map["accuracy"])
     options->accuracy = reader.Range(map["accuracy"], at("accuracy"), 0, 0.1, "", true);
+  // A fixed step (one period) steps a stiff contact only up to a limit; past
+  // it the contact diverges and the run reports a fall that never happened.
+  const double step_limit =
+      kMaxFixedStepStiffnessTimesPeriodSquared / (options->period * options->period);
+  if (fixed_step && options->contact.stiffness > step_limit * (1 + 1e-12)) {  // 1e8 at 1 ms passes
+    const char* key = map["stiffness"] ? "stiffness" : "period";
+    reader.Fail(
+        at(key), map[key],
+        "the fixed-step integrator " +
+            std::string(options->integrator == plants::IntegratorKind::kRungeKutta4
+                            ? "runge_kutta4"
+                            : "semi_explicit_euler") +
+            " steps a contact stiffness of at most " + Number(step_limit) + " N/m^1.5 at period " +
+            Number(options->period) +
+            " s (stiffness x period^2 <= " + Number(kMaxFixedStepStiffnessTimesPeriodSquared) +
+            "; stiffer contact diverges), found stiffness " + Number(options->contact.stiffness));
+  }
 }
 
 }  // namespace
@@ -407,12 +431,18 @@ Scenario LoadScenario(const fs::path& file) { return LoadScenario(file, DefaultM
 Scenario LoadScenario(const fs::path& file, const fs::path& models_dir) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
+  // Bounded, so a device or a huge file (--scenario /dev/zero) is refused, not read forever.
+  std::string text(kMaxScenarioFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ScenarioError(file.string() + ": cannot read the scenario file");
-  Scenario scenario =
-      ParseScenario(text.str(), file.string(),
-                    file.has_parent_path() ? file.parent_path() : fs::path("."), models_dir);
+  if (static_cast<std::size_t>(in.gcount()) > kMaxScenarioFileBytes) {
+    throw ScenarioError(file.string() + ": larger than " +
+                        std::to_string(kMaxScenarioFileBytes >> 20) +
+                        " MiB; a scenario is a short YAML file");
+  }
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  Scenario scenario = ParseScenario(
+      text, file.string(), file.has_parent_path() ? file.parent_path() : fs::path("."), models_dir);
   scenario.file = file;
   scenario.name = file.stem().string();
   return scenario;
@@ -460,8 +490,14 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
     if (root["terrain"]) {
       scenario.terrain = plants::TerrainFromYamlNode(root["terrain"], source_name, "terrain");
     } else if (root["terrain_file"]) {
-      scenario.terrain = plants::Terrain::FromYamlFile(
-          ResolveFile(reader, root["terrain_file"], "terrain_file", base_dir, models_dir));
+      const fs::path terrain_file =
+          ResolveFile(reader, root["terrain_file"], "terrain_file", base_dir, models_dir);
+      try {
+        scenario.terrain = plants::Terrain::FromYamlFile(terrain_file);
+      } catch (const plants::TerrainError& e) {
+        // The terrain file's own message, and the scenario key that led there.
+        reader.Fail("terrain_file", root["terrain_file"], e.what());
+      }
     }
   } catch (const plants::TerrainError& e) {
     throw ScenarioError(e.what());

@@ -80,6 +80,13 @@ inline constexpr double kMaxScenarioDuration = 3600;  // s
 inline constexpr double kMaxScenarioSpeed = 2.0;      // m/s, |speed|
 inline constexpr double kMaxPushForce = 2000;         // N, |force|
 inline constexpr double kMaxPushDuration = 10;        // s
+inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{1} << 20;
+// plant_options.stiffness x period^2 (N s^2/m^1.5) the fixed-step integrators
+// (semi_explicit_euler, runge_kutta4; their step is one period) step stably:
+// measured on planar_walk_0.4 (3 s), both stable at 100 / period^2 for periods
+// of 0.1, 0.5, 1 and 2 ms, and the first divergence found 5 times above it
+// (semi_explicit_euler at 1 ms: 9e8 falls, 8e8 walks; docs/simulation.md).
+inline constexpr double kMaxFixedStepStiffnessTimesPeriodSquared = 100;
 
 // The repository's models/ folder, where relative `policy`, `urdf` and
 // `terrain_file` paths are looked up when not found next to the scenario.

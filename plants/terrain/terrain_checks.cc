@@ -44,10 +44,19 @@ void NonNegative(const FieldLocator& locate, const std::string& field, double va
   if (value < 0) Fail(locate, field, "expected a value >= 0, found " + Format(value));
 }
 
+void Height(const FieldLocator& locate, double value) {
+  InRange(locate, "height", value, -kMaxTerrainHeight, kMaxTerrainHeight, " m");
+}
+
+void Extent(const FieldLocator& locate, const std::string& field, double value) {
+  InRange(locate, field, value, -kMaxTerrainExtent, kMaxTerrainExtent, " m");
+}
+
 void CheckWave(const FieldLocator& locate, const std::string& axis, double amplitude,
                double wavelength, double phase) {
   InRange(locate, "amplitude_" + axis, amplitude, 0, kMaxWaveAmplitude, " m");
   Positive(locate, "wavelength_" + axis, wavelength);
+  Extent(locate, "wavelength_" + axis, wavelength);
   Finite(locate, "phase_" + axis, phase);
   const double steepness = 2 * std::numbers::pi * amplitude / wavelength;
   if (steepness > kMaxWaveSteepness) {
@@ -60,29 +69,31 @@ void CheckWave(const FieldLocator& locate, const std::string& axis, double ampli
 }  // namespace
 
 void Check(const FlatTerrain& terrain, const FieldLocator& locate) {
-  Finite(locate, "height", terrain.height);
+  Height(locate, terrain.height);
 }
 
 void Check(const SlopeTerrain& terrain, const FieldLocator& locate) {
-  Finite(locate, "height", terrain.height);
+  Height(locate, terrain.height);
   InRange(locate, "angle_deg", terrain.angle_deg, -kMaxSlopeDeg, kMaxSlopeDeg, " deg");
   InRange(locate, "heading_deg", terrain.heading_deg, -360, 360, " deg");
-  Finite(locate, "start", terrain.start);
+  Extent(locate, "start", terrain.start);
 }
 
 void Check(const WaveFieldTerrain& terrain, const FieldLocator& locate) {
-  Finite(locate, "height", terrain.height);
+  Height(locate, terrain.height);
   CheckWave(locate, "x", terrain.amplitude_x, terrain.wavelength_x, terrain.phase_x);
   CheckWave(locate, "y", terrain.amplitude_y, terrain.wavelength_y, terrain.phase_y);
-  Finite(locate, "start", terrain.start);
+  Extent(locate, "start", terrain.start);
   NonNegative(locate, "ramp_length", terrain.ramp_length);
+  Extent(locate, "ramp_length", terrain.ramp_length);
 }
 
 void Check(const RandomBlocksTerrain& terrain, const FieldLocator& locate) {
-  Finite(locate, "height", terrain.height);
-  Finite(locate, "start", terrain.start);
+  Height(locate, terrain.height);
+  Extent(locate, "start", terrain.start);
   Positive(locate, "block_length", terrain.block_length);
   Positive(locate, "length", terrain.length);
+  Extent(locate, "length", terrain.length);
   if (terrain.length / terrain.block_length > kMaxBlockCount) {
     Fail(locate, "length",
          "length / block_length = " + Format(terrain.length / terrain.block_length) +

@@ -19,6 +19,11 @@ inline constexpr double kMaxWaveAmplitude = 0.5;  // m
 inline constexpr double kMaxWaveSteepness = 1.0;
 inline constexpr double kMaxBlockHeight = 1.0;  // m
 inline constexpr double kMaxBlockCount = 1e6;
+// |height| and |start| (and a wave's phase): far beyond any walk (an hour at
+// 2 m/s is 7.2 km), and small enough that positions near them keep the
+// millimetres contact needs (a double near 1e300 has no metres left).
+inline constexpr double kMaxTerrainHeight = 1e3;  // m
+inline constexpr double kMaxTerrainExtent = 1e5;  // m
 
 void Check(const FlatTerrain& terrain, const FieldLocator& locate);
 void Check(const SlopeTerrain& terrain, const FieldLocator& locate);

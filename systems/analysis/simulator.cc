@@ -332,6 +332,19 @@ bool Simulator::IntegrateStep(double target) {
   return true;
 }
 
+bool Simulator::PaceUntilDue() const {
+  // Compared in seconds as doubles: at a tiny rate the due time is past what
+  // a clock duration holds (1e-300 gives infinity), and must still be waited for.
+  constexpr double kSlice = 0.05;  // s between looks at the interrupt flag
+  const double due = (context_->get_time() - pacing_sim_start_) / realtime_rate_;
+  while (true) {
+    if (interrupt_ != nullptr && interrupt_->load()) return true;
+    const double ahead = due - Seconds(Clock::now() - pacing_wall_start_);
+    if (!(ahead > 0)) return false;
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(ahead, kSlice)));
+  }
+}
+
 AdvanceResult Simulator::AdvanceTo(double end_time) {
   if (!initialized_) Initialize();
   const auto wall_start = Clock::now();
@@ -354,6 +367,10 @@ AdvanceResult Simulator::AdvanceTo(double end_time) {
     IntegrateStep(target);
     ++stats_.steps;
     HandlePublishesDueNow();
+    if (interrupt_ != nullptr && interrupt_->load()) {
+      result.interrupted = true;
+      break;
+    }
     if (monitor_) {
       MonitorStatus status = monitor_(*context_);
       if (status.stop) {
@@ -362,12 +379,9 @@ AdvanceResult Simulator::AdvanceTo(double end_time) {
         break;
       }
     }
-    if (realtime_rate_ > 0) {
-      const double sim_elapsed = context_->get_time() - pacing_sim_start_;
-      const auto due =
-          pacing_wall_start_ + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(sim_elapsed / realtime_rate_));
-      std::this_thread::sleep_until(due);
+    if (realtime_rate_ > 0 && PaceUntilDue()) {
+      result.interrupted = true;
+      break;
     }
   }
   result.time = context_->get_time();

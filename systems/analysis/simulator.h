@@ -15,7 +15,9 @@
 //   4. Publish events at t': per-step publishes, then periodic publishes due
 //      at t'. Updates due at t' run at the start of the next step, so
 //      a publish sees the state *before* the updates of its own instant.
-//   5. The monitor (if any) may stop the run; real-time pacing sleeps.
+//   5. The interrupt flag (if set) or the monitor (if any) may stop the run;
+//      real-time pacing sleeps, waking to look at the interrupt flag at least
+//      every 50 ms, so a stop request is answered at any pacing rate.
 // Initialize() runs the initialization events (unrestricted, then discrete,
 // then publish) and then the per-step and periodic publishes due at the
 // start time. AdvanceTo(t) never runs updates due exactly at t; the next
@@ -24,6 +26,7 @@
 // Periodic event times are offset + k * period with integer k, so a 1 kHz
 // and a 500 Hz event coincide exactly every 2 ms.
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -60,6 +63,7 @@ struct AdvanceResult {
   double time = 0;
   bool stopped_by_monitor = false;
   std::string stop_reason;
+  bool interrupted = false;  // the interrupt flag stopped the run
 };
 
 class Simulator {
@@ -72,9 +76,13 @@ class Simulator {
   // Default: Dormand-Prince 4(5) with accuracy 1e-6 and max step 0.01 s.
   void set_integrator(std::unique_ptr<Integrator> integrator);
   Integrator& get_integrator() { return *integrator_; }
-  // 0 (default) runs as fast as possible; 1 paces to the wall clock.
+  // 0 (default) runs as fast as possible; 1 paces to the wall clock; any
+  // finite rate > 0 paces (a tiny one all but stops the clock).
   void set_target_realtime_rate(double rate);
   void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
+  // When `*flag` becomes true (e.g. in a signal handler), AdvanceTo returns
+  // after the current step, or within 50 ms of pacing sleep. Null: none.
+  void set_interrupt_flag(const std::atomic<bool>* flag) { interrupt_ = flag; }
   void set_witness_time_tolerance(double tolerance);
 
   void Initialize();
@@ -116,11 +124,15 @@ class Simulator {
   bool Crossed(const Witness& w, double before, double after) const;
   void RefreshWitnessValues();
   bool IsDue(double event_time, double now) const;
+  // Sleeps until the wall clock catches up with the simulated time at the
+  // target rate; true if the interrupt flag was raised meanwhile.
+  bool PaceUntilDue() const;
 
   const System& system_;
   std::unique_ptr<Context> context_;
   std::unique_ptr<Integrator> integrator_;
   Monitor monitor_;
+  const std::atomic<bool>* interrupt_ = nullptr;
   double realtime_rate_ = 0;
   double witness_tolerance_ = 1e-12;
   bool initialized_ = false;

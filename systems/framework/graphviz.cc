@@ -1,13 +1,44 @@
 #include "systems/framework/graphviz.h"
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "systems/framework/atomic_file.h"
 #include "systems/framework/diagram.h"
 
+extern char** environ;
+
 namespace marlo::systems {
 namespace {
+
+// Runs Graphviz's dot, silenced; false when it is not installed or fails.
+// Spawned directly rather than through std::system, which ignores SIGINT in
+// the caller while the child runs: a Ctrl-C then would be lost.
+bool RunDot(std::vector<std::string> arguments) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, "dot", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return false;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return false;
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
 
 std::string Escape(const std::string& text) {
   std::string out;
@@ -103,14 +134,11 @@ std::string ToGraphviz(const System& system) {
 int WriteGraphviz(const System& system, const std::filesystem::path& dot_path,
                   const std::vector<std::string>& formats) {
   WriteFileAtomically(dot_path, ToGraphviz(system));
-  if (formats.empty() || std::system("command -v dot >/dev/null 2>&1") != 0) return 0;
   int rendered = 0;
   for (const std::string& format : formats) {
     std::filesystem::path image = dot_path;
     image.replace_extension(format);
-    const std::string command =
-        "dot -T" + format + " '" + dot_path.string() + "' -o '" + image.string() + "' 2>/dev/null";
-    if (std::system(command.c_str()) == 0) ++rendered;
+    if (RunDot({"dot", "-T" + format, dot_path.string(), "-o", image.string()})) ++rendered;
   }
   return rendered;
 }

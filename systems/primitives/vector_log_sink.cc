@@ -20,6 +20,7 @@ VectorLogSink::VectorLogSink(std::string name, int size, double period,
   }
   DeclareVectorInputPort("u", size, {column_names_, false});
   log_index_ = DeclareScratch(VectorLog{});
+  stream_index_ = DeclareScratch(Stream{});
   if (period > 0) {
     DeclarePeriodicPublishEvent(period, 0, Bind(&VectorLogSink::Record));
   } else if (period == 0) {
@@ -40,8 +41,30 @@ void VectorLogSink::Record(const Context& context) const {
     log.values.back() = get_input_port(0).Eval(context);
     return;
   }
+  const Stream& stream = context.get_scratch<Stream>(stream_index_);
+  if (stream.observer && !log.times.empty()) {
+    stream.observer(log.times.back(), log.values.back());
+    if (!stream.keep_samples) {
+      log.times.clear();
+      log.values.clear();
+    }
+  }
   log.times.push_back(context.get_time());
   log.values.push_back(get_input_port(0).Eval(context));
+}
+
+void VectorLogSink::StreamSamples(const Context& context, SampleObserver observer,
+                                  bool keep_samples) const {
+  ValidateContext(context);
+  context.get_scratch<Stream>(stream_index_) = Stream{std::move(observer), keep_samples};
+}
+
+void VectorLogSink::FinishStream(const Context& context) const {
+  ValidateContext(context);
+  Stream& stream = context.get_scratch<Stream>(stream_index_);
+  const VectorLog& log = context.get_scratch<VectorLog>(log_index_);
+  if (stream.observer && !log.times.empty()) stream.observer(log.times.back(), log.values.back());
+  stream = Stream{};
 }
 
 const VectorLog& VectorLogSink::GetLog(const Context& context) const {

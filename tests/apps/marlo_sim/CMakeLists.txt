@@ -17,3 +17,14 @@ if(TARGET marlo_sim_lib)
     LABELS acceptance
     TIMEOUT 900)
 endif()
+
+# The program itself: its option checks and its stop signals.
+if(TARGET marlo-sim)
+  marlo_add_test(apps_marlo_sim_cli_test
+    SOURCES cli_test.cc
+    DEPS nlohmann_json::nlohmann_json)
+  target_compile_definitions(apps_marlo_sim_cli_test PRIVATE
+    MARLO_SIM_PROGRAM="$<TARGET_FILE:marlo-sim>")
+  target_include_directories(apps_marlo_sim_cli_test PRIVATE "${PROJECT_SOURCE_DIR}")
+  add_dependencies(apps_marlo_sim_cli_test marlo-sim)
+endif()

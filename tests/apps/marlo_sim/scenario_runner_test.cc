@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 namespace marlo::sim {
@@ -96,6 +97,107 @@ TEST_F(ScenarioRunnerTest, ABadPolicyFailsTheBuildAndTheSummarySaysSo) {
   options.out_dir = out_;
   EXPECT_THROW(RunScenario(scenario, options), std::exception);
   EXPECT_THAT(ReadSummary()["error"].get<std::string>(), HasSubstr("building the simulation: "));
+}
+
+// A streamed run keeps no samples, and its log.csv and summary are those of
+// a run that keeps them all.
+TEST_F(ScenarioRunnerTest, AStreamedRunKeepsNoSamplesAndWritesTheSameLogAndSummary) {
+  const Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_walk_0.4.yaml", kModels);
+  std::string logs[2];
+  RunSummary summaries[2];
+  for (bool keep : {true, false}) {
+    RunOptions options;
+    options.out_dir = out_ / (keep ? "kept" : "streamed");
+    options.duration = 0.5;
+    options.render_diagram_png = false;
+    options.keep_log = keep;
+    const RunResult result = RunScenario(scenario, options);
+    EXPECT_TRUE(result.summary.error.empty()) << result.summary.error;
+    EXPECT_EQ(result.log.size(), keep ? 501u : 1u);
+    std::ifstream in(options.out_dir / "log.csv");
+    logs[keep] = std::string(std::istreambuf_iterator<char>(in), {});
+    summaries[keep] = result.summary;
+    EXPECT_FALSE(fs::exists(options.out_dir / "log.csv.partial"));
+  }
+  EXPECT_EQ(CountLines(out_ / "streamed" / "log.csv"), 502);
+  EXPECT_EQ(logs[0], logs[1]);
+  EXPECT_EQ(summaries[0].log_samples, 501);
+  EXPECT_EQ(summaries[0].log_samples, summaries[1].log_samples);
+  EXPECT_EQ(summaries[0].distance_m, summaries[1].distance_m);
+  EXPECT_EQ(summaries[0].steps, summaries[1].steps);
+  EXPECT_EQ(summaries[0].max_motor_torque_nm, summaries[1].max_motor_torque_nm);
+  EXPECT_EQ(summaries[0].min_torso_height_m, summaries[1].min_torso_height_m);
+}
+
+// A full disk: log.csv.partial is a link to /dev/full, where every write
+// fails with ENOSPC. The log is lost, the summary is not, and says why.
+TEST_F(ScenarioRunnerTest, ALogThatCannotBeWrittenStillLeavesTheSummary) {
+  fs::create_directories(out_);
+  fs::create_symlink("/dev/full", out_ / "log.csv.partial");
+  const Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_walk_0.4.yaml", kModels);
+  RunOptions options;
+  options.out_dir = out_;
+  options.duration = 0.5;
+  options.render_diagram_png = false;
+  options.keep_log = false;
+  const RunResult result = RunScenario(scenario, options);
+  EXPECT_THAT(result.summary.error, HasSubstr("log.csv not written: cannot write '"));
+  EXPECT_THAT(result.summary.error, HasSubstr("No space left on device"));
+  EXPECT_FALSE(fs::exists(out_ / "log.csv"));
+  const nlohmann::json summary = ReadSummary();
+  EXPECT_THAT(summary["error"].get<std::string>(), HasSubstr("No space left on device"));
+  EXPECT_EQ(summary["log_samples"], 501);  // the whole run, summarized as it went
+  EXPECT_EQ(summary["fell"], false);
+}
+
+// A previous run's results are removed first: a run that fails to build
+// leaves no log.csv of another run beside its summary.
+TEST_F(ScenarioRunnerTest, APreviousRunsFilesAreRemovedFirst) {
+  fs::create_directories(out_);
+  std::ofstream(out_ / "log.csv") << "time\n0\n";
+  std::ofstream(out_ / "summary.json") << "{}\n";
+  Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_walk_0.4.yaml", kModels);
+  std::ofstream(out_ / "broken.jsonl") << "not a gait library\n";
+  scenario.policy = out_ / "broken.jsonl";
+  RunOptions options;
+  options.out_dir = out_;
+  // The error names the scenario key that led to the bad file.
+  EXPECT_THAT(
+      [&] { RunScenario(scenario, options); },
+      ::testing::ThrowsMessage<std::runtime_error>(HasSubstr(
+          "planar_walk_0.4.yaml: policy: gait library '" + (out_ / "broken.jsonl").string())));
+  EXPECT_FALSE(fs::exists(out_ / "log.csv"));
+  EXPECT_THAT(ReadSummary()["error"].get<std::string>(),
+              HasSubstr("building the simulation: policy: gait library '" +
+                        (out_ / "broken.jsonl").string()));
+}
+
+TEST_F(ScenarioRunnerTest, ADurationPastTheScenarioLimitIsRefused) {
+  const Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_walk_0.4.yaml", kModels);
+  RunOptions options;
+  options.duration = 1e9;
+  EXPECT_THAT([&] { RunScenario(scenario, options); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "the duration must be in (0, 3600] s (the scenario limit), found 1e+09")));
+}
+
+// Progress is reported as the run goes (here at every step: interval 0).
+TEST_F(ScenarioRunnerTest, ProgressIsReported) {
+  const Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_walk_0.4.yaml", kModels);
+  RunOptions options;
+  options.duration = 0.05;
+  options.progress_interval_s = 0;
+  double last = -1, total = 0;
+  int reports = 0;
+  options.progress = [&](double t, double duration) {
+    EXPECT_GE(t, last);
+    last = t;
+    total = duration;
+    ++reports;
+  };
+  RunScenario(scenario, options);
+  EXPECT_GT(reports, 10);
+  EXPECT_EQ(total, 0.05);
 }
 
 }  // namespace

@@ -412,5 +412,53 @@ TEST(ShippedScenariosTest, AllLoad) {
   EXPECT_DOUBLE_EQ(profile.duration, 20);
 }
 
+TEST(ScenarioTest, ADuplicatedKeyIsAnError) {
+  ExpectError("duration: 5\nspeed: 0.5\nduration: 6\n", "duration (line 3)",
+              "duplicated key (first given (line 1))");
+  ExpectError("plant_options:\n  friction: 0.6\n  friction: 0.9\n",
+              "plant_options.friction (line 3)", "duplicated key (first given (line 2))");
+}
+
+TEST(ScenarioTest, TerrainHeightsAndStartsOutsideAnyWalkAreErrors) {
+  ExpectError("terrain: {type: flat, height: 1e300}\n", "terrain.height (line 1)",
+              "expected a value in [-1000, 1000] m, found 1e+300");
+  ExpectError("terrain: {type: slope, angle_deg: 5, start: 1e308}\n", "terrain.start (line 1)",
+              "expected a value in [-100000, 100000] m, found 1e+308");
+}
+
+TEST_F(ScenarioFileTest, AnErrorInATerrainFileNamesTheScenarioKeyThatLedThere) {
+  const fs::path terrain = Write("bad_terrain.yaml", "terrain: {type: slope, angle_deg: 40}\n");
+  const fs::path scenario = Write("s.yaml", "duration: 5\nterrain_file: bad_terrain.yaml\n");
+  EXPECT_THAT([&] { LoadScenario(scenario, kModels); },
+              ThrowsMessage<ScenarioError>(HasSubstr(
+                  scenario.string() + ": terrain_file (line 2): " + terrain.string() +
+                  ": terrain.angle_deg (line 1): expected a value in [-25, 25] deg, found 40")));
+}
+
+TEST_F(ScenarioFileTest, AFileLargerThanAScenarioIsRefusedUnread) {
+  EXPECT_THAT([&] { LoadScenario("/dev/zero", kModels); },
+              ThrowsMessage<ScenarioError>(
+                  HasSubstr("/dev/zero: larger than 1 MiB; a scenario is a short YAML file")));
+}
+
+// Past stiffness x period^2 = 100 the fixed-step integrators diverge
+// (docs/simulation.md has the measurements): refused, naming key and limit.
+TEST(ScenarioTest, AStiffnessTheFixedStepCannotStepIsAnError) {
+  ExpectError("plant_options: {stiffness: 1e9}\n", "plant_options.stiffness (line 1)",
+              "the fixed-step integrator semi_explicit_euler steps a contact stiffness of at most "
+              "1e+08 N/m^1.5 at period 0.001 s (stiffness x period^2 <= 100; stiffer contact "
+              "diverges), found stiffness 1e+09");
+  ExpectError(
+      "plant_options: {stiffness: 5e7, period: 0.002, integrator: runge_kutta4}\n",
+      "plant_options.stiffness (line 1)",
+      "runge_kutta4 steps a contact stiffness of at most 2.5e+07 N/m^1.5 at period 0.002 s");
+  EXPECT_DOUBLE_EQ(Parse("plant_options: {stiffness: 1e8}\n").plant_options.contact.stiffness, 1e8);
+  // Simbody's error-controlled integrators shrink their step: no such limit.
+  EXPECT_DOUBLE_EQ(
+      Parse("plant_options: {stiffness: 1e12, engine: simbody, integrator: semi_explicit_euler2}\n")
+          .plant_options.contact.stiffness,
+      1e12);
+}
+
 }  // namespace
 }  // namespace marlo::sim

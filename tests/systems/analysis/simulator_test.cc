@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
@@ -109,6 +110,41 @@ TEST(SimulatorTest, RealtimeRatePacesToTheWallClock) {
   EXPECT_GE(wall, 0.1);
   EXPECT_THAT([&] { simulator.set_target_realtime_rate(-1); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("real-time rate must be >= 0")));
+}
+
+// At a tiny rate the pacing wait is endless (1e-300: the due time is past any
+// clock), and an interrupt must still end it: here raised by the monitor of
+// the first step, so the run stops in that step's pacing sleep.
+TEST(SimulatorTest, AnInterruptEndsThePacingWaitAtAnyRate) {
+  for (double rate : {1e-300, 1e-3}) {
+    BouncingBall ball(0.8);
+    Simulator simulator(ball);
+    std::atomic<bool> interrupt{false};
+    simulator.set_interrupt_flag(&interrupt);
+    simulator.set_target_realtime_rate(rate);
+    int steps = 0;
+    simulator.set_monitor([&](const Context&) {
+      ++steps;
+      interrupt.store(true);
+      return MonitorStatus::Continue();
+    });
+    const AdvanceResult result = simulator.AdvanceTo(1.0);
+    EXPECT_TRUE(result.interrupted) << rate;
+    EXPECT_FALSE(result.stopped_by_monitor);
+    EXPECT_EQ(steps, 1);
+    EXPECT_GT(result.time, 0);
+    EXPECT_LT(result.time, 1.0);
+  }
+}
+
+TEST(SimulatorTest, ARaisedInterruptStopsAfterTheCurrentStep) {
+  BouncingBall ball(0.8);
+  Simulator simulator(ball);
+  std::atomic<bool> interrupt{true};
+  simulator.set_interrupt_flag(&interrupt);
+  const AdvanceResult result = simulator.AdvanceTo(1.0);
+  EXPECT_TRUE(result.interrupted);
+  EXPECT_LE(result.time, 0.01 + 1e-12);  // one step of at most the 10 ms max step
 }
 
 TEST(SimulatorTest, StatisticsAndErrors) {

@@ -2,6 +2,7 @@ marlo_add_test(systems_primitives_test
   SOURCES
     adder_test.cc
     constant_vector_source_test.cc
+    csv_log_file_test.cc
     gain_test.cc
     low_pass_filter_test.cc
     multiplexer_test.cc
