@@ -309,6 +309,8 @@ BuildSummary BuildGaitLibrary(const plants::RobotDescription& robot, const GaitS
     if (!solved_now.count(TaskIdOf(r))) still_failed.push_back(r);
   }
   if (still_failed.size() != out.existing_failed().size()) out.ReplaceFailed(still_failed);
+  // Every task of the shard was tried: sorted, and marked complete for verify.
+  out.Finish();
   summary.wall_time = std::chrono::duration<double>(Clock::now() - start_time).count();
   return summary;
 }

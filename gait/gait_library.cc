@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -71,10 +73,30 @@ class FieldReader {
     if (!std::isfinite(d)) throw Error(key, "expected a finite number, found " + v.dump());
     return d;
   }
-  int Integer(const std::string& key) const {
+  // An integer in [lo, hi] (a wider one would wrap in an int).
+  int Integer(const std::string& key, long long lo = std::numeric_limits<int>::min(),
+              long long hi = std::numeric_limits<int>::max()) const {
     const Json& v = Get(key);
     if (!v.is_number_integer()) throw Error(key, "expected an integer, found " + v.dump());
-    return v.get<int>();
+    const bool in_range = v.is_number_unsigned()
+                              ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                              : v.get<long long>() >= lo && v.get<long long>() <= hi;
+    if (!in_range) {
+      throw Error(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                           "], found " + v.dump());
+    }
+    return static_cast<int>(v.get<long long>());
+  }
+  // A finite number in [lo, hi], with its unit for messages.
+  double Number(const std::string& key, double lo, double hi, const char* unit) const {
+    const double d = Number(key);
+    if (!(d >= lo && d <= hi)) {
+      std::ostringstream out;
+      out << "expected a number in [" << lo << ", " << hi << "] " << unit << ", found "
+          << Get(key).dump();
+      throw Error(key, out.str());
+    }
+    return d;
   }
   std::string Text(const std::string& key) const {
     const Json& v = Get(key);
@@ -175,30 +197,39 @@ GaitRecord GaitRecordFromJsonLine(std::string_view line, const std::string& wher
   }
   GaitRecord r;
   r.id = f.Text("id");
-  r.task_index = f.Integer("task_index");
+  if (r.id.empty()) throw f.Error("id", "expected a non-empty id");
+  r.task_index = f.Integer("task_index", 0, kMaxRecordIndex);
   try {
     r.kind = GaitKindFromString(f.Text("kind"));
   } catch (const std::invalid_argument& e) {
     throw f.Error("kind", e.what());
   }
-  r.step_index = f.Integer("step_index");
-  r.step_count = f.Integer("step_count");
-  r.speed_index = f.Integer("speed_index");
-  r.height_index = f.Integer("height_index");
-  r.transition_from = f.Integer("transition_from");
-  r.transition_to = f.Integer("transition_to");
-  r.perturbation_index = f.Integer("perturbation_index");
-  r.features.stance_leg_angle = f.Number("stance_leg_angle");
-  r.features.stance_leg_rate = f.Number("stance_leg_rate");
-  r.features.previous_step_speed = f.Number("previous_step_speed");
-  r.features.commanded_speed = f.Number("commanded_speed");
-  r.features.terrain_height = f.Number("terrain_height");
-  r.step_duration = f.Number("step_duration");
-  if (!(r.step_duration > 0)) throw f.Error("step_duration", "expected a positive duration");
-  for (int i = 0; i < kJointCount; ++i) r.q0[i] = f.Number(StateName("q0", i));
-  for (int i = 0; i < kJointCount; ++i) r.qdot0[i] = f.Number(StateName("qdot0", i));
-  for (int i = 0; i < kJointCount; ++i) r.q_end[i] = f.Number(StateName("q_end", i));
-  for (int i = 0; i < kJointCount; ++i) r.qdot_end[i] = f.Number(StateName("qdot_end", i));
+  r.step_count = f.Integer("step_count", 1, kMaxStepCount);
+  r.step_index = f.Integer("step_index", 0, r.step_count - 1);
+  r.speed_index = f.Integer("speed_index", -1, kMaxRecordIndex);
+  r.height_index = f.Integer("height_index", -1, kMaxRecordIndex);
+  r.transition_from = f.Integer("transition_from", -1, kMaxRecordIndex);
+  r.transition_to = f.Integer("transition_to", -1, kMaxRecordIndex);
+  r.perturbation_index = f.Integer("perturbation_index", -1, kMaxRecordIndex);
+  r.features.stance_leg_angle = f.Number("stance_leg_angle", -kMaxAngle, kMaxAngle, "rad");
+  r.features.stance_leg_rate = f.Number("stance_leg_rate", -kMaxRate, kMaxRate, "rad/s");
+  r.features.previous_step_speed = f.Number("previous_step_speed", -kMaxSpeed, kMaxSpeed, "m/s");
+  r.features.commanded_speed = f.Number("commanded_speed", -kMaxSpeed, kMaxSpeed, "m/s");
+  r.features.terrain_height =
+      f.Number("terrain_height", -kMaxTerrainHeight, kMaxTerrainHeight, "m");
+  r.step_duration = f.Number("step_duration", kMinStepDuration, kMaxStepDuration, "s");
+  const auto angles = [&](const char* prefix, Vector5d& q) {
+    for (int i = 0; i < kJointCount; ++i)
+      q[i] = f.Number(StateName(prefix, i), -kMaxAngle, kMaxAngle, "rad");
+  };
+  const auto rates = [&](const char* prefix, Vector5d& qdot) {
+    for (int i = 0; i < kJointCount; ++i)
+      qdot[i] = f.Number(StateName(prefix, i), -kMaxRate, kMaxRate, "rad/s");
+  };
+  angles("q0", r.q0);
+  rates("qdot0", r.qdot0);
+  angles("q_end", r.q_end);
+  rates("qdot_end", r.qdot_end);
   r.theta_fit_error = f.Number("theta_fit_error");
   r.cost = f.Number("cost");
   for (int m = 0; m < kMarginCount; ++m) {
@@ -209,9 +240,11 @@ GaitRecord GaitRecordFromJsonLine(std::string_view line, const std::string& wher
   r.solve_time = f.Number("solve_time");
   r.solve_cpu_time = f.Number("solve_cpu_time");
   r.start = f.Text("start");
-  r.evaluations = f.Integer("evaluations");
+  r.evaluations = f.Integer("evaluations", 0);
   const auto alpha_names = AlphaNames();
-  for (int k = 0; k < kAlphaSize; ++k) r.alpha[k] = f.Number(alpha_names[k]);
+  // Bezier coefficients are joint angles: far outside a turn, a gait is no gait.
+  for (int k = 0; k < kAlphaSize; ++k)
+    r.alpha[k] = f.Number(alpha_names[k], -kMaxAngle, kMaxAngle, "rad");
   return r;
 }
 
@@ -247,23 +280,26 @@ std::vector<GaitRecord> ReadGaitRecords(const fs::path& path, ReadReport* report
       local.message = where + ": torn last line (no newline), dropped";
       break;
     }
-    try {
-      records.push_back(GaitRecordFromJsonLine(line, where));
-    } catch (const std::runtime_error&) {
-      if (!last) throw;
-      local.torn_tail = true;
-      local.message = where + ": last line does not parse (torn append?), dropped";
-    }
+    // A complete last line that does not parse is damage, not a torn
+    // append (an append writes the line and its newline at once): refused.
+    records.push_back(GaitRecordFromJsonLine(line, where));
   }
   local.lines = records.size();
+  if (local.torn_tail && report == nullptr) {
+    // No caller that takes the records as they are may lose a gait unseen.
+    throw std::runtime_error(local.message.substr(0, local.message.rfind(", dropped")) +
+                             ": the file is incomplete (an interrupted build? run it again to "
+                             "resume)");
+  }
   if (report) *report = local;
   return records;
 }
 
-std::string SidecarJson(const std::string& spec_json) {
+std::string SidecarJson(const std::string& spec_json, bool complete) {
   Json j;
   j["format"] = std::string(kGaitLibraryFormat);
   j["version"] = kGaitLibraryVersion;
+  j["complete"] = complete;
   j["spec"] = Json::parse(spec_json);
   j["joint_order"] = std::vector<std::string>(kJointNames.begin(), kJointNames.end());
   j["alpha_layout"] = "alpha[6*i + k] = Bezier coefficient k of joint i (joint_order)";
@@ -314,7 +350,23 @@ GaitLibrary LoadGaitLibrary(const fs::path& library, ReadReport* report) {
   }
   GaitLibrary out;
   out.spec_json = f.Get("spec").dump();
+  if (meta.contains("complete")) {
+    if (!meta["complete"].is_boolean()) {
+      throw f.Error("complete", "expected true or false, found " + meta["complete"].dump());
+    }
+    out.complete = meta["complete"].get<bool>();
+  }
   out.records = ReadGaitRecords(library, report);
+  // A gait twice would count twice in verify and weigh twice in a fit.
+  std::map<std::string, std::size_t> first_line;
+  for (std::size_t k = 0; k < out.records.size(); ++k) {
+    const auto [at, inserted] = first_line.emplace(out.records[k].id, k + 1);
+    if (!inserted) {
+      throw std::runtime_error(library.string() + ":" + std::to_string(k + 1) + ": id '" +
+                               out.records[k].id + "' is already on line " +
+                               std::to_string(at->second) + " (a duplicated record)");
+    }
+  }
   return out;
 }
 
@@ -325,7 +377,7 @@ void WriteGaitLibrary(const fs::path& library, const GaitLibrary& gaits) {
   for (const GaitRecord& r : sorted) text += GaitRecordToJsonLine(r) + "\n";
   // Records first: a reader that finds a side-car finds its records.
   WriteFileAtomically(library, text);
-  WriteFileAtomically(SidecarPath(library), SidecarJson(gaits.spec_json));
+  WriteFileAtomically(SidecarPath(library), SidecarJson(gaits.spec_json, gaits.complete));
 }
 
 GaitLibraryAppender::GaitLibraryAppender(const fs::path& library, const std::string& spec_json)
@@ -340,12 +392,10 @@ GaitLibraryAppender::GaitLibraryAppender(const fs::path& library, const std::str
                                "' was built from another spec; use a new --out or delete it");
     }
     existing_solved_ = present.records;
-    if (report_.torn_tail) {
-      // Drop the torn tail before appending after it.
-      WriteGaitLibrary(library_, present);
-    }
+    // Incomplete until Finish (and without the torn tail, if any).
+    WriteGaitLibrary(library_, GaitLibrary{canonical, present.records, false});
   } else {
-    WriteGaitLibrary(library_, GaitLibrary{canonical, {}});
+    WriteGaitLibrary(library_, GaitLibrary{canonical, {}, false});
   }
   const fs::path failed = FailureLogPath(library_);
   if (fs::exists(failed)) {
@@ -382,8 +432,19 @@ void GaitLibraryAppender::ReplaceSolved(const std::vector<GaitRecord>& solved) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::fclose(solved_file_);
   solved_file_ = nullptr;
-  WriteGaitLibrary(library_, GaitLibrary{spec_json_, solved});
+  WriteGaitLibrary(library_, GaitLibrary{spec_json_, solved, false});
   solved_file_ = OpenForAppend(library_);
+}
+
+void GaitLibraryAppender::Finish() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (solved_file_) std::fclose(solved_file_);
+  solved_file_ = nullptr;
+  if (failed_file_) std::fclose(failed_file_);
+  failed_file_ = nullptr;
+  ReadReport report;
+  std::vector<GaitRecord> solved = ReadGaitRecords(library_, &report);
+  WriteGaitLibrary(library_, GaitLibrary{spec_json_, std::move(solved), true});
 }
 
 void GaitLibraryAppender::ReplaceFailed(const std::vector<GaitRecord>& failed) {
@@ -407,6 +468,7 @@ void GaitLibraryAppender::Append(const std::vector<GaitRecord>& records) {
     line += GaitRecordToJsonLine(r) + "\n";
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!solved_file_) throw std::logic_error("GaitLibraryAppender: Append after Finish");
   const bool solved = records.front().status == kStatusSolved;
   if (!solved && !failed_file_) failed_file_ = OpenForAppend(FailureLogPath(library_));
   std::FILE* file = solved ? solved_file_ : failed_file_;

@@ -41,7 +41,22 @@ struct GaitLibrary {
   // The build spec as canonical JSON text ("{}" if none).
   std::string spec_json = "{}";
   std::vector<GaitRecord> records;
+  // False while a build is writing it (side-car "complete": false) and after
+  // a build that did not finish; a side-car without the key is complete.
+  bool complete = true;
 };
+
+// What a record's fields may hold (GaitRecordFromJsonLine refuses the rest):
+// angles and Bezier coefficients within two turns, rates, speeds and the
+// step duration within what any walk reaches, indices within an int.
+inline constexpr double kMaxAngle = 4 * 3.14159265358979323846;  // rad
+inline constexpr double kMaxRate = 100;                          // rad/s
+inline constexpr double kMaxSpeed = 10;                          // m/s
+inline constexpr double kMaxTerrainHeight = 1;                   // m, the next footfall
+inline constexpr double kMinStepDuration = 0.05;                 // s
+inline constexpr double kMaxStepDuration = 5;                    // s
+inline constexpr int kMaxStepCount = 1000;
+inline constexpr int kMaxRecordIndex = 1'000'000'000;
 
 // What the reader noticed without refusing the file.
 struct ReadReport {
@@ -52,34 +67,40 @@ struct ReadReport {
 
 // One record <-> one line (no trailing newline). `where` prefixes error
 // messages, e.g. "lib.jsonl:12". Parsing refuses missing fields, wrong types,
-// null / non-finite numbers, an unknown kind and unknown keys, naming the
-// field and what was expected.
+// null / non-finite numbers, values outside the ranges above, an unknown kind
+// and unknown keys, naming the field and what was expected.
 std::string GaitRecordToJsonLine(const GaitRecord& record);
 GaitRecord GaitRecordFromJsonLine(std::string_view line, const std::string& where);
 
-// Reads a JSON Lines file of records. A last line without its newline or that
-// does not parse is a torn append: dropped and reported in `report` (never an
-// error); any other bad line throws std::runtime_error naming file and line.
+// Reads a JSON Lines file of records. A last line without its newline is a
+// torn append: dropped and reported in `report`, or, without a report to
+// receive it, refused (std::runtime_error naming the file and line), so that
+// no caller loses a gait unseen. Any bad complete line throws
+// std::runtime_error naming file and line.
 std::vector<GaitRecord> ReadGaitRecords(const std::filesystem::path& path,
                                         ReadReport* report = nullptr);
 
 // Loads LIB.jsonl with its side-car, refusing a missing side-car, another
-// format or version, alpha names that do not match this build's 30, and every
-// bad record (see above). Throws std::runtime_error naming the file.
+// format or version, alpha names that do not match this build's 30, every
+// bad record (see above) and an id given twice. Throws std::runtime_error
+// naming the file.
 GaitLibrary LoadGaitLibrary(const std::filesystem::path& library, ReadReport* report = nullptr);
 
 // Writes text to path atomically (temp file in the same folder, fsync, rename).
 
-// Writes both files atomically, records sorted by (task_index, step_index).
+// Writes both files atomically, records sorted by (task_index, step_index),
+// the side-car saying whether the library is complete.
 void WriteGaitLibrary(const std::filesystem::path& library, const GaitLibrary& gaits);
 
 // The side-car JSON text for a spec.
-std::string SidecarJson(const std::string& spec_json);
+std::string SidecarJson(const std::string& spec_json, bool complete = true);
 
 // Appends records to a library under construction, one fsync'ed line each.
 // Open() creates the side-car (atomically) or checks that the existing one
 // has the same spec, reads what is already there (dropping a torn tail by an
-// atomic rewrite), and then accepts appends. Thread-safe.
+// atomic rewrite), marks the library incomplete, and then accepts appends
+// (in the order they finish). Finish() rewrites it sorted and complete.
+// Thread-safe.
 class GaitLibraryAppender {
  public:
   GaitLibraryAppender(const std::filesystem::path& library, const std::string& spec_json);
@@ -104,6 +125,9 @@ class GaitLibraryAppender {
   // Atomically rewrites the failure log with only `failed` (e.g. without the
   // failures a retry has now solved).
   void ReplaceFailed(const std::vector<GaitRecord>& failed);
+  // The build is over: the library is rewritten sorted by (task_index,
+  // step_index) and marked complete. No append after it.
+  void Finish();
 
  private:
   std::FILE* OpenForAppend(const std::filesystem::path& path);

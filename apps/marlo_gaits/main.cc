@@ -10,7 +10,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/common/gnuplot_figure.h"
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -26,6 +25,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include "apps/common/gnuplot_figure.h"
 
 #include "gait/gait_builder.h"
 #include "gait/gait_library.h"
@@ -111,6 +111,24 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {k - 1, n};
 }
 
+// One thread per job: beyond this a machine has no cores for them.
+constexpr int kMaxJobs = 256;
+
+CLI::Validator JobsValidator() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        try {
+          std::size_t used = 0;
+          const long jobs = std::stol(text, &used);
+          if (used == text.size() && jobs >= 0 && jobs <= kMaxJobs) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "expected a number of worker threads in [0, " + std::to_string(kMaxJobs) +
+               "] (0: all cores), found " + text;
+      },
+      "0.." + std::to_string(kMaxJobs));
+}
+
 int Build(const fs::path& spec_file, const fs::path& out, const std::string& shard, int jobs,
           bool retry_failed, bool cold, const fs::path& model_file) {
   const gait::GaitSpec spec = gait::LoadGaitSpec(spec_file);
@@ -134,6 +152,7 @@ int Build(const fs::path& spec_file, const fs::path& out, const std::string& sha
 }
 
 int Merge(const std::vector<fs::path>& inputs, const fs::path& out) {
+  gait::SidecarPath(out);  // refuses a name not ending in .jsonl before anything is written
   gait::GaitLibrary merged;
   std::map<std::string, gait::GaitRecord> by_id;
   std::map<std::string, gait::GaitRecord> failed_by_id;
@@ -142,6 +161,10 @@ int Merge(const std::vector<fs::path>& inputs, const fs::path& out) {
     gait::ReadReport report;
     const gait::GaitLibrary lib = gait::LoadGaitLibrary(in, &report);
     if (report.torn_tail) std::fprintf(stderr, "warning: %s\n", report.message.c_str());
+    if (!lib.complete) {
+      std::fprintf(stderr, "warning: %s: incomplete (its build did not finish)\n", in.c_str());
+      merged.complete = false;
+    }
     if (first) {
       merged.spec_json = lib.spec_json;
       first = false;
@@ -181,12 +204,19 @@ int Verify(const fs::path& lib_file, const fs::path& model_file, int jobs) {
   gait::ReadReport report;
   const gait::GaitLibrary lib = gait::LoadGaitLibrary(lib_file, &report);
   if (report.torn_tail) std::fprintf(stderr, "warning: %s\n", report.message.c_str());
+  if (!lib.complete) {
+    std::fprintf(stderr,
+                 "%s: incomplete: the build writing it has not finished (run it again to "
+                 "resume); its gaits are checked but the library fails\n",
+                 lib_file.c_str());
+  }
   const plants::RobotDescription robot = plants::LoadRobotDescription(model_file);
   const std::size_t n = lib.records.size();
   std::vector<gait::GaitVerification> results(n);
   std::atomic<std::size_t> next{0};
-  const int threads_wanted =
-      jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads_wanted = std::min<int>(
+      jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency())),
+      static_cast<int>(std::max<std::size_t>(n, 1)));
   std::vector<std::thread> threads;
   for (int t = 0; t < threads_wanted; ++t) {
     threads.emplace_back([&]() {
@@ -221,6 +251,7 @@ int Verify(const fs::path& lib_file, const fs::path& model_file, int jobs) {
   }
   Json summary;
   summary["library"] = lib_file.string();
+  summary["complete"] = lib.complete;
   summary["gaits"] = n;
   summary["failed"] = failed;
   Json margins;
@@ -231,12 +262,15 @@ int Verify(const fs::path& lib_file, const fs::path& model_file, int jobs) {
   summary["max_periodicity_residual"] = worst_residual;
   summary["max_theta_fit_error"] = worst_fit;
   std::printf("%s\n", summary.dump().c_str());
-  return failed == 0 && n > 0 ? 0 : 1;
+  return failed == 0 && n > 0 && lib.complete ? 0 : 1;
 }
 
 int Show(const fs::path& lib_file, int index, const std::string& prefix_arg,
          const fs::path& model_file) {
   const gait::GaitLibrary lib = gait::LoadGaitLibrary(lib_file);
+  if (lib.records.empty()) {
+    throw std::invalid_argument(lib_file.string() + ": the library holds no gait to show");
+  }
   if (index < 0 || index >= static_cast<int>(lib.records.size())) {
     throw std::invalid_argument("--index: expected 0 .. " +
                                 std::to_string(static_cast<int>(lib.records.size()) - 1) +
@@ -320,7 +354,7 @@ int main(int argc, char** argv) {
   build->add_option("spec", spec, "YAML build spec")->required();
   build->add_option("--out", out, "library (.jsonl)")->required();
   build->add_option("--shard", shard, "build only shard K of N (1-based), e.g. 3/8");
-  build->add_option("--jobs", jobs, "worker threads (0: all cores)");
+  build->add_option("--jobs", jobs, "worker threads (0: all cores)")->check(JobsValidator());
   build->add_flag("--retry-failed", retry_failed, "retry tasks a previous run recorded as failed");
   build->add_flag("--cold", cold, "no warm starts (to measure cold solve times)");
 
@@ -334,7 +368,8 @@ int main(int argc, char** argv) {
   int verify_jobs = 0;
   CLI::App* verify = app.add_subcommand("verify", "re-simulate and check every gait");
   verify->add_option("library", verify_lib, "library (.jsonl)")->required();
-  verify->add_option("--jobs", verify_jobs, "worker threads (0: all cores)");
+  verify->add_option("--jobs", verify_jobs, "worker threads (0: all cores)")
+      ->check(JobsValidator());
 
   std::string show_lib, show_prefix;
   int index = 0;

@@ -1,5 +1,6 @@
 #include "gait/gait_library.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -229,6 +230,111 @@ TEST(GaitLibraryTest, AppenderResumesAfterATornAppend) {
   ASSERT_EQ(back.records.size(), 2u);
   EXPECT_EQ(back.records[1].task_index, 2);
   EXPECT_THROW(GaitLibraryAppender(lib, R"({"kind":"other"})"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// A record line with one field replaced by `value` (JSON text).
+std::string LineWith(const std::string& field, const std::string& value) {
+  nlohmann::ordered_json j =
+      nlohmann::ordered_json::parse(GaitRecordToJsonLine(SampleRecord(0, 0)));
+  j[field] = nlohmann::ordered_json::parse(value);
+  return j.dump();
+}
+
+std::string RecordError(const std::string& line) {
+  try {
+    GaitRecordFromJsonLine(line, "lib.jsonl:7");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(GaitLibraryTest, RefusesValuesNoGaitHasNamingTheField) {
+  EXPECT_EQ(RecordError(LineWith("step_duration", "1e300")),
+            "lib.jsonl:7: field 'step_duration': expected a number in [0.05, 5] s, found 1e+300");
+  EXPECT_EQ(RecordError(LineWith("step_duration", "1e-300")),
+            "lib.jsonl:7: field 'step_duration': expected a number in [0.05, 5] s, found 1e-300");
+  EXPECT_THAT(RecordError(LineWith("alpha_theta_0", "1e30")),
+              ::testing::HasSubstr("field 'alpha_theta_0': expected a number in [-12.5664, "
+                                   "12.5664] rad, found 1e+30"));
+  EXPECT_THAT(RecordError(LineWith("alpha_qKA_sw_5", "1e300")),
+              ::testing::HasSubstr("field 'alpha_qKA_sw_5': expected a number in"));
+  EXPECT_EQ(RecordError(LineWith("task_index", "10000000000")),
+            "lib.jsonl:7: field 'task_index': expected an integer in [0, 1000000000], found "
+            "10000000000");
+  EXPECT_EQ(RecordError(LineWith("step_index", "3")),
+            "lib.jsonl:7: field 'step_index': expected an integer in [0, 0], found 3");
+  EXPECT_THAT(RecordError(LineWith("qdot0_theta", "1e9")),
+              ::testing::HasSubstr("field 'qdot0_theta': expected a number in [-100, 100] rad/s"));
+  EXPECT_EQ(RecordError(LineWith("id", "\"\"")),
+            "lib.jsonl:7: field 'id': expected a non-empty id");
+}
+
+GaitLibrary WriteAndLoad(const fs::path& dir, const std::string& records_text) {
+  const fs::path lib = dir / "lib.jsonl";
+  WriteGaitLibrary(lib, GaitLibrary{"{}", {}});
+  WriteText(lib, records_text);
+  return LoadGaitLibrary(lib);
+}
+
+std::string LoadError(const fs::path& dir, const std::string& records_text) {
+  try {
+    WriteAndLoad(dir, records_text);
+  } catch (const std::runtime_error& e) {
+    return std::string(e.what()).substr(dir.string().size() + 1);
+  }
+  return "accepted";
+}
+
+TEST(GaitLibraryTest, RefusesADuplicatedRecord) {
+  const fs::path dir = TempDir("duplicate");
+  const std::string a = GaitRecordToJsonLine(SampleRecord(0, 0.0));
+  const std::string b = GaitRecordToJsonLine(SampleRecord(1, 0.2));
+  EXPECT_EQ(LoadError(dir, a + "\n" + b + "\n" + a + "\n"),
+            "lib.jsonl:3: id 'periodic/v0.000000' is already on line 1 (a duplicated record)");
+  fs::remove_all(dir);
+}
+
+// Only a torn append (no newline) may be dropped, and only by a reader that
+// is told (the appender, merge, verify); every other reader refuses it.
+TEST(GaitLibraryTest, ADamagedOrTornLastLineIsNeverDroppedUnseen) {
+  const fs::path dir = TempDir("last_line");
+  const std::string good = GaitRecordToJsonLine(SampleRecord(0, 0.0));
+  std::string nan_line = LineWith("cost", "1");
+  nan_line.replace(nan_line.find("\"cost\":1"), 8, "\"cost\":NaN");
+  EXPECT_THAT(LoadError(dir, good + "\n" + nan_line + "\n"),
+              ::testing::StartsWith("lib.jsonl:2: not a JSON object: "));
+  EXPECT_EQ(LoadError(dir, good + "\n" + good.substr(0, 50)),
+            "lib.jsonl:2: torn last line (no newline): the file is incomplete (an interrupted "
+            "build? run it again to resume)");
+  fs::remove_all(dir);
+}
+
+TEST(GaitLibraryTest, ALibraryIsIncompleteUntilItsBuildFinishesAndThenSorted) {
+  const fs::path dir = TempDir("complete");
+  const fs::path lib = dir / "lib.jsonl";
+  {
+    GaitLibraryAppender out(lib, "{}");
+    out.Append(SampleRecord(2, 0.4));
+    out.Append(SampleRecord(0, 0.0));
+    EXPECT_FALSE(LoadGaitLibrary(lib).complete);
+    out.Finish();
+  }
+  const GaitLibrary done = LoadGaitLibrary(lib);
+  EXPECT_TRUE(done.complete);
+  ASSERT_EQ(done.records.size(), 2u);
+  EXPECT_EQ(done.records[0].task_index, 0);  // sorted by (task_index, step_index)
+  EXPECT_EQ(done.records[1].task_index, 2);
+  {
+    GaitLibraryAppender resumed(lib, "{}");  // a resumed build: incomplete again
+    EXPECT_FALSE(LoadGaitLibrary(lib).complete);
+  }
+  // A side-car without the key (older libraries) is complete.
+  nlohmann::json meta = nlohmann::json::parse(ReadText(SidecarPath(lib)));
+  meta.erase("complete");
+  WriteText(SidecarPath(lib), meta.dump());
+  EXPECT_TRUE(LoadGaitLibrary(lib).complete);
   fs::remove_all(dir);
 }
 
