@@ -67,7 +67,8 @@ void BilinearInterpolator::ModelFromJson(const nlohmann::json& model, const std:
   try {
     grid0_ = model.at("grid0").get<std::vector<double>>();
     grid1_ = model.at("grid1").get<std::vector<double>>();
-    if (grid0_.empty() || grid1_.empty()) throw std::invalid_argument("a grid is empty");
+    CheckKnots(grid0_, "grid0");
+    CheckKnots(grid1_, "grid1");
     values_ = RowsFromJson(model.at("values"), grid0_.size() * grid1_.size());
   } catch (const std::exception& e) {
     throw std::invalid_argument(source + ": bilinear_interpolation model: " + e.what());

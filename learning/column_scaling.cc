@@ -65,7 +65,14 @@ ColumnScaling ColumnScaling::FromJson(const nlohmann::json& json, Eigen::Index e
                                   std::to_string(expected_size));
     }
     for (double k : scale) {
-      if (!std::isfinite(k) || k <= 0) throw std::invalid_argument("a scale is not positive");
+      if (!std::isfinite(k) || k <= 0 || k > 1e12) {
+        throw std::invalid_argument("a scale is not a positive number up to 1e12");
+      }
+    }
+    for (double o : offset) {
+      if (!std::isfinite(o) || std::abs(o) > 1e12) {
+        throw std::invalid_argument("an offset is not a finite number within +-1e12");
+      }
     }
     s.offset = Eigen::Map<const Eigen::VectorXd>(offset.data(), expected_size);
     s.scale = Eigen::Map<const Eigen::VectorXd>(scale.data(), expected_size);

@@ -1,7 +1,10 @@
 #include "learning/interpolation_knots.h"
 
+#include "learning/regressor.h"
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace marlo::learning {
 
@@ -19,6 +22,22 @@ int FindKnot(const std::vector<double>& knots, double value, double tolerance) {
     if (std::abs(knots[i] - value) <= tolerance) return i;
   }
   return -1;
+}
+
+void CheckKnots(const std::vector<double>& knots, const std::string& field) {
+  if (knots.empty()) throw std::invalid_argument(field + " is empty");
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i]) || std::abs(knots[i]) > kMaxModelValue) {
+      throw std::invalid_argument(field + "[" + std::to_string(i) +
+                                  "] is not a finite number within +-1e9");
+    }
+    if (i > 0 && !(knots[i] > knots[i - 1])) {
+      throw std::invalid_argument(field + "[" + std::to_string(i) +
+                                  "] = " + std::to_string(knots[i]) + " does not follow " +
+                                  std::to_string(knots[i - 1]) +
+                                  ": knots must increase strictly (sorted, no duplicates)");
+    }
+  }
 }
 
 Bracket FindBracket(const std::vector<double>& knots, double x) {

@@ -47,7 +47,7 @@ nlohmann::json LinearInterpolator::ModelToJson() const {
 void LinearInterpolator::ModelFromJson(const nlohmann::json& model, const std::string& source) {
   try {
     knots_ = model.at("knots").get<std::vector<double>>();
-    if (knots_.empty()) throw std::invalid_argument("knots is empty");
+    CheckKnots(knots_, "knots");
     values_ = RowsFromJson(model.at("values"), knots_.size());
   } catch (const std::exception& e) {
     throw std::invalid_argument(source + ": linear_interpolation model: " + e.what());

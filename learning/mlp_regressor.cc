@@ -60,15 +60,29 @@ double MeanSquared(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.size() ? (a - b).squaredNorm() / static_cast<double>(a.size()) : 0.0;
 }
 
+// Refuses what would overflow the parameter count (an int) or has no neurons.
+void CheckHiddenLayers(const std::vector<int>& hidden, const std::string& field) {
+  if (hidden.empty()) throw std::invalid_argument(field + ": needs a hidden layer");
+  if (hidden.size() > static_cast<std::size_t>(kMaxHiddenLayers)) {
+    throw std::invalid_argument(field + ": " + std::to_string(hidden.size()) +
+                                " hidden layers, expected at most " +
+                                std::to_string(kMaxHiddenLayers));
+  }
+  for (int h : hidden) {
+    if (h < 1) throw std::invalid_argument(field + ": a hidden layer has no neurons");
+    if (h > kMaxHiddenNeurons) {
+      throw std::invalid_argument(field + ": a layer of " + std::to_string(h) +
+                                  " neurons, expected 1 .. " + std::to_string(kMaxHiddenNeurons));
+    }
+  }
+}
+
 }  // namespace
 
 MlpRegressor::MlpRegressor(std::vector<std::string> feature_names,
                            std::vector<std::string> output_names, MlpOptions options)
     : Regressor(std::move(feature_names), std::move(output_names)), options_(std::move(options)) {
-  if (options_.hidden.empty()) throw std::invalid_argument("mlp_tanh: needs a hidden layer");
-  for (int h : options_.hidden) {
-    if (h < 1) throw std::invalid_argument("mlp_tanh: a hidden layer has no neurons");
-  }
+  CheckHiddenLayers(options_.hidden, "mlp_tanh: hidden");
   if (options_.validation_fraction < 0 || options_.validation_fraction >= 0.5 ||
       options_.restarts < 1 || options_.max_iterations < 1 ||
       options_.max_validation_failures < 1 || options_.weight_decays.empty() ||
@@ -295,11 +309,17 @@ void MlpRegressor::ModelFromJson(const nlohmann::json& model, const std::string&
     if (model.at("activation").get<std::string>() != "tanh") {
       throw std::invalid_argument("activation must be \"tanh\"");
     }
-    options_.hidden = model.at("hidden").get<std::vector<int>>();
-    if (options_.hidden.empty()) throw std::invalid_argument("hidden is empty");
-    for (int h : options_.hidden) {
-      if (h < 1) throw std::invalid_argument("hidden has a layer without neurons");
+    // Read wide, so a size past an int is refused rather than wrapped.
+    const auto hidden = model.at("hidden").get<std::vector<long long>>();
+    for (long long h : hidden) {
+      if (h < 1) throw std::invalid_argument("hidden: a hidden layer has no neurons");
+      if (h > kMaxHiddenNeurons) {
+        throw std::invalid_argument("hidden: a layer of " + std::to_string(h) +
+                                    " neurons, expected 1 .. " + std::to_string(kMaxHiddenNeurons));
+      }
     }
+    options_.hidden.assign(hidden.begin(), hidden.end());
+    CheckHiddenLayers(options_.hidden, "hidden");
     input_scaling_ = ColumnScaling::FromJson(model.at("input_scaling"), num_features(),
                                              where + " input_scaling");
     output_scaling_ = ColumnScaling::FromJson(model.at("output_scaling"), num_outputs(),
@@ -310,6 +330,7 @@ void MlpRegressor::ModelFromJson(const nlohmann::json& model, const std::string&
                                   " values, the layers need " + std::to_string(num_parameters()));
     }
     parameters_ = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+    CheckModelValues(parameters_, "parameters");
     if (model.contains("training")) {
       const auto& t = model.at("training");
       report_.training_mse = t.value("training_mse", 0.0);

@@ -19,6 +19,11 @@
 
 namespace marlo::learning {
 
+// Hidden layers a network may have (a policy spec or file asking for more is
+// refused): the parameter count stays well inside an int.
+inline constexpr int kMaxHiddenNeurons = 1000;  // per layer
+inline constexpr int kMaxHiddenLayers = 10;
+
 struct MlpOptions {
   std::vector<int> hidden = {10};  // neurons per hidden layer
   int max_iterations = 500;        // LM steps per restart

@@ -1,5 +1,6 @@
 #include "learning/policy_file.h"
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -124,6 +125,33 @@ PolicyFile ReadPolicyFile(const std::filesystem::path& path) {
   }
   PolicyFile p;
   p.regressor = Regressor::FromJson(json.at("regressor"), where);
+  // A gait policy maps the step features to the 30 alpha coefficients in
+  // their order: every reader (marlo-sim, marlo-learn test) refuses the rest.
+  const std::vector<std::string>& features = p.regressor->feature_names();
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    if (std::find(gait::kFeatureNames.begin(), gait::kFeatureNames.end(), features[i]) ==
+        gait::kFeatureNames.end()) {
+      std::string known;
+      for (const char* name : gait::kFeatureNames)
+        known += (known.empty() ? "" : ", ") + std::string(name);
+      throw std::invalid_argument(where + ": regressor.features[" + std::to_string(i) +
+                                  "]: unknown feature '" + features[i] + "' (known: " + known +
+                                  ")");
+    }
+  }
+  if (p.regressor->output_names() != AlphaNameList()) {
+    const auto& outputs = p.regressor->output_names();
+    const auto expected = AlphaNameList();
+    std::size_t k = 0;
+    while (k < outputs.size() && k < expected.size() && outputs[k] == expected[k]) ++k;
+    throw std::invalid_argument(
+        where +
+        ": regressor.outputs: expected the 30 alpha coefficients alpha_theta_0 .. "
+        "alpha_qKA_sw_5 in order; " +
+        (k < outputs.size() ? "entry " + std::to_string(k) + " is '" + outputs[k] + "'" +
+                                  (k < expected.size() ? ", expected '" + expected[k] + "'" : "")
+                            : "found " + std::to_string(outputs.size())));
+  }
   p.name = json.value("name", "");
   p.method = json.value("method", p.regressor->kind());
   if (json.contains("training")) {

@@ -1,6 +1,8 @@
 #include "learning/regressor.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "learning/bilinear_interpolator.h"
@@ -96,7 +98,23 @@ Eigen::MatrixXd Regressor::RowsFromJson(const nlohmann::json& json,
     }
     for (int j = 0; j < num_outputs(); ++j) values(static_cast<Eigen::Index>(k), j) = rows[k][j];
   }
+  CheckModelValues(values, "values");
   return values;
+}
+
+void Regressor::CheckModelValues(const Eigen::Ref<const Eigen::MatrixXd>& values,
+                                 const std::string& field) {
+  for (Eigen::Index i = 0; i < values.rows(); ++i) {
+    for (Eigen::Index j = 0; j < values.cols(); ++j) {
+      const double v = values(i, j);
+      if (std::isfinite(v) && std::abs(v) <= kMaxModelValue) continue;
+      std::ostringstream out;
+      out << field << "[" << i << "]";
+      if (values.cols() > 1) out << "[" << j << "]";
+      out << ": expected a finite number within +-" << kMaxModelValue << ", found " << v;
+      throw std::invalid_argument(out.str());
+    }
+  }
 }
 
 void Regressor::RethrowAsModelError(const std::string& source) const {
@@ -154,6 +172,22 @@ std::unique_ptr<Regressor> Regressor::FromJson(const nlohmann::json& json,
       regressor->feature_max_.size() != regressor->num_features()) {
     throw std::invalid_argument(source + ": feature_min/feature_max sizes do not match the " +
                                 std::to_string(regressor->num_features()) + " features");
+  }
+  for (int j = 0; j < regressor->num_features(); ++j) {
+    const double lo = regressor->feature_min_[j], hi = regressor->feature_max_[j];
+    std::ostringstream out;
+    out << source << ": regressor field 'feature_min'/'feature_max' of feature '"
+        << features[static_cast<std::size_t>(j)] << "': ";
+    if (!(std::abs(lo) <= kMaxModelValue) || !(std::abs(hi) <= kMaxModelValue)) {
+      out << "expected finite numbers within +-" << kMaxModelValue << ", found [" << lo << ", "
+          << hi << "]";
+      throw std::invalid_argument(out.str());
+    }
+    if (lo > hi) {
+      // The policy clamps each feature to [min, max]: lo > hi has no meaning.
+      out << "feature_min " << lo << " is above feature_max " << hi;
+      throw std::invalid_argument(out.str());
+    }
   }
   if (!json.contains("model"))
     throw std::invalid_argument(source + ": regressor field 'model' is missing");

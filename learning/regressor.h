@@ -11,6 +11,11 @@
 
 namespace marlo::learning {
 
+// The largest magnitude a stored model number may have (weights, support
+// vectors, coefficients, values; the shipped ones stay below 1e4): beyond it
+// a product overflows to infinity and a prediction turns NaN.
+inline constexpr double kMaxModelValue = 1e9;
+
 class Regressor {
  public:
   virtual ~Regressor() = default;
@@ -34,7 +39,8 @@ class Regressor {
   // Serialization: {"kind", "features", "outputs", "feature_min", "feature_max", "model"}.
   nlohmann::json ToJson() const;
   // Throws std::invalid_argument naming `source` and the field on a wrong
-  // kind, a size mismatch or a missing field.
+  // kind, a size mismatch, a missing field, a feature_min above its
+  // feature_max, or a number that is not finite or beyond kMaxModelValue.
   static std::unique_ptr<Regressor> FromJson(const nlohmann::json& json, const std::string& source);
 
  protected:
@@ -45,6 +51,10 @@ class Regressor {
   // A matrix as a JSON array of rows, and back (checking num_outputs() columns).
   static nlohmann::json RowsToJson(const Eigen::MatrixXd& rows);
   Eigen::MatrixXd RowsFromJson(const nlohmann::json& rows, std::size_t expected_rows) const;
+  // Throws std::invalid_argument naming `field` and the index of the first
+  // value that is not finite or beyond kMaxModelValue.
+  static void CheckModelValues(const Eigen::Ref<const Eigen::MatrixXd>& values,
+                               const std::string& field);
   virtual void ModelFromJson(const nlohmann::json& model, const std::string& source) = 0;
   // Inside a catch block of ModelFromJson: rethrows the error being handled
   // as std::invalid_argument "<source>: <kind> model: <what>" (unless its

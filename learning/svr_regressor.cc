@@ -246,6 +246,19 @@ void SvrRegressor::ModelFromJson(const nlohmann::json& model, const std::string&
         for (int d = 0; d < num_features(); ++d)
           m.support(i, d) = support[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)];
       }
+      const std::string at = "outputs[" + std::to_string(models_.size()) + "]";
+      // exp(-gamma d^2) with gamma <= 0 does not decay: no RBF kernel.
+      if (!(m.gamma > 0) || !(m.gamma <= kMaxModelValue)) {
+        throw std::invalid_argument(at + ".gamma: expected a number in (0, 1e9], found " +
+                                    std::to_string(m.gamma));
+      }
+      if (!(m.c > 0) || !(m.c <= kMaxModelValue) || !(m.epsilon >= 0) ||
+          !(m.epsilon <= kMaxModelValue)) {
+        throw std::invalid_argument(at + ": expected c in (0, 1e9] and epsilon in [0, 1e9]");
+      }
+      CheckModelValues(Eigen::Matrix<double, 1, 1>(m.rho), at + ".rho");
+      CheckModelValues(m.coefficients, at + ".coefficients");
+      CheckModelValues(m.support, at + ".support_vectors");
       models_.push_back(std::move(m));
     }
   } catch (...) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "gait/spec_error.h"
@@ -201,6 +202,108 @@ TEST_F(PolicyFileTest, SpecErrorsNameTheKey) {
                            "name: a\nmethod: mlp_tanh\nfeatures: [commanded_speed]\n"
                            "training: {libraries: [missing.jsonl]}\n"));
   EXPECT_THAT([&] { TrainPolicy(spec); }, ThrowsMessage<std::runtime_error>(HasSubstr("missing")));
+}
+
+// A shipped policy with one change, written to the test folder and read.
+class PolicyReaderTest : public PolicyFileTest {
+ protected:
+  std::string ErrorOf(const std::string& policy,
+                      const std::function<void(nlohmann::json&)>& change) {
+    std::ifstream in(fs::path(MARLO_SOURCE_DIR) / "models/policies" / policy);
+    nlohmann::json json = nlohmann::json::parse(in);
+    change(json);
+    const fs::path file = Write("changed.json", json.dump());
+    try {
+      ReadPolicyFile(file);
+    } catch (const std::invalid_argument& e) {
+      const std::string text = e.what();
+      return text.rfind(file.string(), 0) == 0 ? "FILE" + text.substr(file.string().size()) : text;
+    }
+    return "accepted";
+  }
+};
+
+TEST_F(PolicyReaderTest, RefusesKnotsThatAreNotStrictlyIncreasing) {
+  EXPECT_THAT(ErrorOf("speed_li.json",
+                      [](nlohmann::json& j) {
+                        auto& k = j["regressor"]["model"]["knots"];
+                        std::swap(k[0], k[1]);
+                      }),
+              HasSubstr("FILE: linear_interpolation model: knots[1] = -1.200000 does not follow "
+                        "-1.000000: knots must increase strictly (sorted, no duplicates)"));
+  EXPECT_THAT(ErrorOf("speed_li.json",
+                      [](nlohmann::json& j) {
+                        auto& k = j["regressor"]["model"]["knots"];
+                        k[1] = k[0];
+                      }),
+              HasSubstr("knots[1] = -1.200000 does not follow -1.200000"));
+  EXPECT_THAT(ErrorOf("terrain_bili.json",
+                      [](nlohmann::json& j) {
+                        auto& k = j["regressor"]["model"]["grid1"];
+                        std::swap(k[0], k[1]);
+                      }),
+              HasSubstr("FILE: bilinear_interpolation model: grid1[1] = "));
+}
+
+TEST_F(PolicyReaderTest, RefusesAFeatureMinAboveItsMax) {
+  EXPECT_EQ(ErrorOf("speed_li.json",
+                    [](nlohmann::json& j) {
+                      j["regressor"]["feature_min"][0] = 2.0;
+                      j["regressor"]["feature_max"][0] = 1.0;
+                    }),
+            "FILE: regressor field 'feature_min'/'feature_max' of feature 'commanded_speed': "
+            "feature_min 2 is above feature_max 1");
+}
+
+TEST_F(PolicyReaderTest, RefusesANonPositiveGammaAndHugeWeights) {
+  EXPECT_THAT(
+      ErrorOf("speed_svr.json",
+              [](nlohmann::json& j) { j["regressor"]["model"]["outputs"][3]["gamma"] = -0.5; }),
+      HasSubstr("FILE: svr_rbf model: outputs[3].gamma: expected a number in (0, 1e9], "
+                "found -0.500000"));
+  EXPECT_THAT(ErrorOf("speed_nn.json",
+                      [](nlohmann::json& j) { j["regressor"]["model"]["parameters"][7] = 1e308; }),
+              HasSubstr("FILE: mlp_tanh model: parameters[7]: expected a finite number within "
+                        "+-1e+09, found 1e+308"));
+  EXPECT_THAT(
+      ErrorOf("speed_li.json",
+              [](nlohmann::json& j) { j["regressor"]["model"]["values"][2][5] = -1e300; }),
+      HasSubstr("FILE: linear_interpolation model: values[2][5]: expected a finite number"));
+}
+
+TEST_F(PolicyReaderTest, RefusesHiddenLayersPastTheLimitWithoutOverflow) {
+  EXPECT_THAT(ErrorOf("speed_nn.json",
+                      [](nlohmann::json& j) {
+                        j["regressor"]["model"]["hidden"] = {100000, 100000};
+                      }),
+              HasSubstr("FILE: mlp_tanh model: hidden: a layer of 100000 neurons, expected 1 .. "
+                        "1000"));
+  EXPECT_THAT(
+      ErrorOf("speed_nn.json",
+              [](nlohmann::json& j) { j["regressor"]["model"]["hidden"] = {10000000000LL}; }),
+      HasSubstr("hidden: a layer of 10000000000 neurons"));
+}
+
+TEST_F(PolicyReaderTest, RefusesAnUnknownFeatureOrOutputsInAnotherOrder) {
+  EXPECT_EQ(
+      ErrorOf("speed_nn.json", [](nlohmann::json& j) { j["regressor"]["features"][0] = "colour"; }),
+      "FILE: regressor.features[0]: unknown feature 'colour' (known: stance_leg_angle, "
+      "stance_leg_rate, previous_step_speed, commanded_speed, terrain_height)");
+  EXPECT_EQ(ErrorOf("speed_nn.json",
+                    [](nlohmann::json& j) {
+                      std::swap(j["regressor"]["outputs"][0], j["regressor"]["outputs"][1]);
+                    }),
+            "FILE: regressor.outputs: expected the 30 alpha coefficients alpha_theta_0 .. "
+            "alpha_qKA_sw_5 in order; entry 0 is 'alpha_theta_1', expected 'alpha_theta_0'");
+}
+
+TEST_F(PolicyReaderTest, TheShippedPoliciesAreAccepted) {
+  for (const char* name :
+       {"speed_li.json", "speed_li_dense.json", "speed_nn.json", "speed_svr.json",
+        "terrain_bili.json", "terrain_bili_dense.json", "terrain_nn.json", "terrain_svr.json",
+        "transition_nn.json", "transition_svr.json", "unified_nn.json"}) {
+    EXPECT_EQ(ErrorOf(name, [](nlohmann::json&) {}), "accepted") << name;
+  }
 }
 
 }  // namespace
