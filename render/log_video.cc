@@ -73,6 +73,11 @@ LogVideoResult RenderLogVideo(const plants::RobotDescription& robot, const plant
 
   LogVideoResult result;
   for (std::size_t k = 0; k < times.size(); ++k) {
+    if (options.interrupt != nullptr && options.interrupt->load()) {
+      // The writer's destructor stops ffmpeg and removes its temporary file.
+      throw std::runtime_error("interrupted after " + std::to_string(k) + " of " +
+                               std::to_string(times.size()) + " frames; no video written");
+    }
     const RobotLogSample sample = log.At(times[k]);
     const SceneFrame frame =
         MakeMarloSceneFrame(robot, sample.time, sample.torso_pose(), sample.motor_angles,

@@ -4,6 +4,7 @@
 // optionally writes every Nth frame as a PNG still. What `marlo-render` runs,
 // and what a simulation app calls to write a video at the end of a run.
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -29,6 +30,9 @@ struct LogVideoOptions {
   std::optional<double> end_time;    // default: the log's last time
   // Called after each frame with (frames done, frames in total).
   std::function<void(int, int)> progress;
+  // When `*interrupt` turns true (a signal handler), the job stops after the
+  // current frame with an error and leaves no partial video behind.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct LogVideoResult {

@@ -174,7 +174,16 @@ std::vector<double> FrameTimes(double start, double end, double fps) {
     throw std::invalid_argument("FrameTimes: end time " + std::to_string(end) +
                                 " is before start time " + std::to_string(start));
   }
-  const auto count = static_cast<std::size_t>(std::floor((end - start) * fps + 1e-6)) + 1;
+  // Bounded before anything is allocated (a --fps of 1e9 asks for 1e10 frames).
+  constexpr double kMaxFrames = 1e7;
+  const double frames = std::floor((end - start) * fps + 1e-6) + 1;
+  if (!(frames <= kMaxFrames)) {
+    std::ostringstream message;
+    message << "FrameTimes: " << frames << " frames for [" << start << ", " << end << "] s at "
+            << fps << " fps, expected at most " << kMaxFrames << " (lower the fps or the window)";
+    throw std::invalid_argument(message.str());
+  }
+  const auto count = static_cast<std::size_t>(frames);
   std::vector<double> times(count);
   for (std::size_t k = 0; k < count; ++k) times[k] = start + static_cast<double>(k) / fps;
   return times;

@@ -57,7 +57,8 @@ class RobotLog {
 };
 
 // Video frame times: start, start + 1/fps, ... up to and including end
-// (within a microsecond). Throws std::invalid_argument for fps <= 0 or end < start.
+// (within a microsecond). Throws std::invalid_argument for fps <= 0, end < start
+// or more than 1e7 frames.
 std::vector<double> FrameTimes(double start, double end, double fps);
 
 }  // namespace marlo::render

@@ -10,8 +10,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -160,6 +162,23 @@ int RunBenchmark(const marlo::plants::RobotDescription& robot, const Terrain& te
 
 }  // namespace
 
+namespace {
+
+// SIGINT, SIGTERM and SIGHUP stop the job after the current frame, so the
+// video writer can remove its temporary file (a default death leaves it).
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void OnStopSignal(int) { g_interrupted.store(true); }
+
+void HandleStopSignals() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"Render a MARLO simulation log to an H.264 video, off-screen (OSMesa)."};
   std::filesystem::path log_path, scenario_path, terrain_path, output, png_folder;
@@ -183,6 +202,14 @@ int main(int argc, char** argv) {
   app.add_option("--width", options.width, "frame width, even")->capture_default_str();
   app.add_option("--height", options.height, "frame height, even")->capture_default_str();
   app.add_option("--fps", video.fps, "video frame rate; the log is resampled to it")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            char* end = nullptr;
+            const double fps = std::strtod(text.c_str(), &end);
+            if (end != text.c_str() && *end == '\0' && fps > 0 && fps <= 1000) return std::string();
+            return "expected a frame rate in (0, 1000], found " + text;
+          },
+          "FPS"))
       ->capture_default_str();
   app.add_option("--camera", camera_mode, "side, front or orbit")->capture_default_str();
   app.add_option("--distance", options.camera.distance, "camera distance from the torso, m")
@@ -210,6 +237,8 @@ int main(int argc, char** argv) {
                  "without --log a synthetic walk is used)");
   app.add_flag("--quiet", quiet, "no progress output");
   CLI11_PARSE(app, argc, argv);
+  HandleStopSignals();
+  video.interrupt = &g_interrupted;
 
   try {
     options.camera.mode = render::ParseCameraMode(camera_mode);

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <sstream>
 
@@ -68,6 +69,38 @@ TEST(LogVideoTest, WritesOneFramePerFrameTimeAndTheRequestedStills) {
   EXPECT_EQ(testing::FolderEntries(folder),
             (std::vector<std::string>{"walk.mp4", "walk_000000.png", "walk_000005.png",
                                       "walk_000010.png"}));
+}
+
+// An interrupt (a signal handler raising the flag) ends the job after the
+// frame in progress, and nothing of the video is left: no hidden partial file.
+TEST(LogVideoTest, AnInterruptLeavesNoPartialFiles) {
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "ffmpeg is not on PATH (Debian package 'ffmpeg')";
+  }
+  const auto folder = testing::FreshTestFolder();
+  LogVideoOptions options = SmallVideo(folder);
+  std::atomic<bool> interrupt{false};
+  options.interrupt = &interrupt;
+  options.progress = [&](int done, int) {
+    if (done == 3) interrupt.store(true);
+  };
+  const plants::Terrain terrain = plants::Terrain::Flat(0);
+  EXPECT_THAT([&] { RenderLogVideo(Marlo(), &terrain, StandingWalk(), options); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  HasSubstr("interrupted after 3 of 11 frames; no video written")));
+  EXPECT_TRUE(testing::FolderEntries(folder).empty());
+}
+
+TEST(LogVideoTest, AFrameRateThatWouldAskForBillionsOfFramesIsRefused) {
+  const auto folder = testing::FreshTestFolder();
+  LogVideoOptions options = SmallVideo(folder);
+  options.fps = 1e9;
+  const plants::Terrain terrain = plants::Terrain::Flat(0);
+  EXPECT_THAT([&] { RenderLogVideo(Marlo(), &terrain, StandingWalk(), options); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("FrameTimes: 1e+09 frames for [0, 1] s at 1e+09 fps, expected at most "
+                            "1e+07 (lower the fps or the window)")));
+  EXPECT_TRUE(testing::FolderEntries(folder).empty());
 }
 
 TEST(LogVideoTest, RejectsATimeWindowOutsideTheLogAndOddSizes) {
