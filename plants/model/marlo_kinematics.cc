@@ -66,7 +66,8 @@ const MarloLegNames& MarloLeg(Side side) {
   return side == Side::kRight ? kMarloRightLeg : kMarloLeftLeg;
 }
 
-MarloLegGeometry MarloLegGeometryFrom(const RobotDescription& robot) {
+// The checks; MarloLegGeometryFrom puts the URDF's path in front of their messages.
+static MarloLegGeometry CheckedLegGeometry(const RobotDescription& robot) {
   MarloLegGeometry geometry;
   bool first = true;
   for (Side side : {Side::kRight, Side::kLeft}) {
@@ -129,6 +130,15 @@ MarloLegGeometry MarloLegGeometryFrom(const RobotDescription& robot) {
     }
   }
   return geometry;
+}
+
+MarloLegGeometry MarloLegGeometryFrom(const RobotDescription& robot) {
+  try {
+    return CheckedLegGeometry(robot);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        (robot.source_file.empty() ? std::string() : robot.source_file + ": ") + e.what());
+  }
 }
 
 double KneeAngle(const MarloLegAngles& leg) { return leg.motor_b - leg.motor_a; }

@@ -170,6 +170,9 @@ TEST(MarloKinematicsTest, GeometryCheckRejectsOtherRobots) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("point 1 of loop 'right_four_bar_loop'"));
     EXPECT_THAT(e.what(), HasSubstr("as long as B"));
+    // The message names the URDF the description came from.
+    EXPECT_THAT(e.what(), ::testing::StartsWith(changed.source_file +
+                                                ": not MARLO's leg geometry: point 1 of loop"));
   }
 }
 
