@@ -119,10 +119,17 @@ const std::set<std::string>& ScenarioKeys() {
 std::string ReadScenarioText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
+  // Bounded, so a device or a huge file (--scenario /dev/zero) is refused, not read forever.
+  std::string text(kMaxScenarioFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ScenarioError(file.string() + ": cannot read the scenario file");
-  return text.str();
+  if (static_cast<std::size_t>(in.gcount()) > kMaxScenarioFileBytes) {
+    throw ScenarioError(file.string() + ": larger than " +
+                        std::to_string(kMaxScenarioFileBytes >> 20) +
+                        " MiB; a scenario is a short YAML file");
+  }
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
 }
 
 YAML::Node ParseScenarioYaml(const std::string& yaml_text, const std::string& source_name) {

@@ -8,6 +8,7 @@
 // Every error is a ScenarioError whose message starts with the file and
 // names the key path and line (scenario_yaml.h).
 
+#include <cstddef>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -53,8 +54,9 @@ struct ControllerScenario {
 };
 
 // Limits the reader enforces.
-inline constexpr double kMaxScenarioDuration = 3600;  // s
-inline constexpr double kMaxScenarioSpeed = 2.0;      // m/s, |speed|
+inline constexpr double kMaxScenarioDuration = 3600;                        // s
+inline constexpr double kMaxScenarioSpeed = 2.0;                            // m/s, |speed|
+inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{1} << 20;  // a scenario file
 
 // The repository's models/ folder, where relative `policy`, `urdf` and
 // `terrain_file` paths are looked up when not found next to the scenario.

@@ -198,6 +198,23 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
   }
   if (map["accuracy"])
     options->accuracy = reader.Range(map["accuracy"], at("accuracy"), 0, 0.1, "", true);
+  // A fixed step (one period) steps a stiff contact only up to a limit; past
+  // it the contact diverges and the run reports a fall that never happened.
+  const double step_limit =
+      kMaxFixedStepStiffnessTimesPeriodSquared / (options->period * options->period);
+  if (fixed_step && options->contact.stiffness > step_limit * (1 + 1e-12)) {  // 1e8 at 1 ms passes
+    const char* key = map["stiffness"] ? "stiffness" : "period";
+    reader.Fail(
+        at(key), map[key],
+        "the fixed-step integrator " +
+            std::string(options->integrator == plants::IntegratorKind::kRungeKutta4
+                            ? "runge_kutta4"
+                            : "semi_explicit_euler") +
+            " steps a contact stiffness of at most " + Number(step_limit) + " N/m^1.5 at period " +
+            Number(options->period) +
+            " s (stiffness x period^2 <= " + Number(kMaxFixedStepStiffnessTimesPeriodSquared) +
+            "; stiffer contact diverges), found stiffness " + Number(options->contact.stiffness));
+  }
 }
 
 }  // namespace
@@ -229,8 +246,14 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
     if (root["terrain"]) {
       scenario.terrain = plants::TerrainFromYamlNode(root["terrain"], source_name, "terrain");
     } else if (root["terrain_file"]) {
-      scenario.terrain = plants::Terrain::FromYamlFile(
-          reader.ResolveFile(root["terrain_file"], "terrain_file", base_dir, models_dir));
+      const fs::path terrain_file =
+          reader.ResolveFile(root["terrain_file"], "terrain_file", base_dir, models_dir);
+      try {
+        scenario.terrain = plants::Terrain::FromYamlFile(terrain_file);
+      } catch (const plants::TerrainError& e) {
+        // The terrain file's own message, and the scenario key that led there.
+        reader.Fail("terrain_file", root["terrain_file"], e.what());
+      }
     }
   } catch (const plants::TerrainError& e) {
     throw ScenarioError(e.what());

@@ -1,6 +1,7 @@
 #include "apps/marlo_sim/scenario_yaml.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -45,8 +46,15 @@ void ScenarioReader::Fail(const std::string& path, const YAML::Node& node,
 
 void ScenarioReader::CheckKeys(const YAML::Node& map, const std::string& path,
                                const std::set<std::string>& allowed) const {
+  // A key given twice is reported too (YAML keeps one of them without a word).
+  std::map<std::string, YAML::Node> seen;
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
+    if (const auto first = seen.find(key); first != seen.end()) {
+      Fail(Join(path, key), entry.first,
+           "duplicated key (first given" + LineOf(first->second) + ")");
+    }
+    seen.emplace(key, entry.first);
     if (!allowed.count(key)) {
       std::string list;
       for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
