@@ -93,6 +93,12 @@ void OperatorConsole::HandleKey(char key) {
     case '0':
       state_.speed = 0;
       break;
+    case '[':
+      state_.heading_deg = std::min(kMaxHeading, state_.heading_deg + kHeadingStep);
+      break;
+    case ']':
+      state_.heading_deg = std::max(-kMaxHeading, state_.heading_deg - kHeadingStep);
+      break;
     case 'd':
       state_.damping = true;
       break;
@@ -114,7 +120,7 @@ std::string OperatorConsole::HandleMessage(const std::string& text) {
   std::istringstream in(text);
   std::string magic, version, command, rest;
   in >> magic >> version >> command;
-  double speed = 0;
+  double speed = 0, heading = 0;
   std::string error;
   if (magic != "MRLO-OP" || version != "1") {
     error = "expected \"MRLO-OP 1 <command>\"";
@@ -130,9 +136,22 @@ std::string OperatorConsole::HandleMessage(const std::string& text) {
     if (used == 0 || used != value.size() || !(std::abs(speed) <= kMaxSpeed)) {
       error = "speed: expected a number in [-2, 2] m/s, found \"" + value + "\"";
     }
+  } else if (command == "heading") {
+    std::string value;
+    in >> value;
+    std::size_t used = 0;
+    try {
+      heading = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !(std::abs(heading) <= kMaxHeading)) {
+      error = "heading: expected a number in [-3600, 3600] deg, found \"" + value + "\"";
+    }
   } else if (command != "walk" && command != "stand" && command != "damping" &&
              command != "estop") {
-    error = "unknown command \"" + command + "\" (walk, stand, damping, estop, speed <m/s>)";
+    error = "unknown command \"" + command +
+            "\" (walk, stand, damping, estop, speed <m/s>, heading <deg>)";
   }
   if (error.empty() && (in >> rest)) error = "unexpected \"" + rest + "\" after the command";
   std::lock_guard lock(mutex_);
@@ -150,6 +169,7 @@ std::string OperatorConsole::HandleMessage(const std::string& text) {
   if (command == "damping") state_.damping = true;
   if (command == "estop") state_.estop = true;
   if (command == "speed") state_.speed = speed;
+  if (command == "heading") state_.heading_deg = heading;
   return "";
 }
 
@@ -162,6 +182,7 @@ systems::OperatorCommand OperatorConsole::Command() const {
   std::lock_guard lock(mutex_);
   systems::OperatorCommand command;
   command.target_speed = state_.speed;
+  command.target_heading = state_.heading_deg * M_PI / 180;
   command.stop = state_.damping || state_.estop;
   return command;
 }
@@ -184,10 +205,10 @@ std::string OperatorStatusLine(const OperatorState& state, const std::string& su
   const bool open = faults && !faults->empty() && faults->back().open;
   char line[320];
   std::snprintf(line, sizeof(line),
-                "%s%s | v_cmd %+.2f v_meas %+.2f m/s | %s | faults %zu%s%s | sent %llu acc %llu "
-                "drop %llu ooo %llu bad %llu",
+                "%s%s | v_cmd %+.2f v_meas %+.2f m/s | heading %+.0f deg | %s | faults %zu%s%s | "
+                "sent %llu acc %llu drop %llu ooo %llu bad %llu",
                 state.estop ? "E-STOP " : "", supervisor_mode.c_str(), state.speed,
-                std::isfinite(v_measured) ? v_measured : 0.0,
+                std::isfinite(v_measured) ? v_measured : 0.0, state.heading_deg,
                 std::string(systems::CommandModeName(hardware.last_mode)).c_str(),
                 faults ? faults->size() : 0, open ? " open: " : "",
                 open ? faults->back().kind.c_str() : "",

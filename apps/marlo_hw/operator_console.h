@@ -9,13 +9,15 @@
 // console reads it and restored after):
 //   w walk   s stand (speed 0: MARLO steps in place, it cannot stand still)
 //   + / -    speed up / down by 0.05 m/s   0 speed 0
+//   [ / ]    heading 10 deg to the left / right (3D; 0 is the way the robot
+//            faced at the controller's first sensor message)
 //   d damping (the controller's safe mode; the robot damps its joints)
 //   e or space  e-stop, latching: estop commands until the program ends
 //   q quit (as Ctrl-C)
 // UDP operator message (version 1): one ASCII datagram per command,
 //   "MRLO-OP 1 <command>" with <command> one of: walk, stand, damping,
-//   estop, speed <m/s>; anything else is rejected and counted. Heading is
-//   not yet a command (the planar controller has none).
+//   estop, speed <m/s>, heading <deg> (in [-3600, 3600]); anything else is
+//   rejected and counted. The planar controller ignores the heading.
 // Walk and stand leave damping; nothing leaves the e-stop.
 
 #include <atomic>
@@ -33,17 +35,20 @@
 namespace marlo::hw {
 
 struct OperatorState {
-  double speed = 0;      // m/s, commanded when walking
-  bool damping = false;  // the operator asked for damping
-  bool estop = false;    // latched
+  double speed = 0;        // m/s, commanded when walking
+  double heading_deg = 0;  // the target heading (OperatorCommand::target_heading)
+  bool damping = false;    // the operator asked for damping
+  bool estop = false;      // latched
   std::uint64_t keys = 0, messages = 0, rejected = 0;
   std::string last_rejected;  // the last rejected message and why
 };
 
 class OperatorConsole {
  public:
-  inline static constexpr double kSpeedStep = 0.05;  // m/s per key
-  inline static constexpr double kMaxSpeed = 2.0;    // m/s, |speed|
+  inline static constexpr double kSpeedStep = 0.05;   // m/s per key
+  inline static constexpr double kMaxSpeed = 2.0;     // m/s, |speed|
+  inline static constexpr double kHeadingStep = 10;   // deg per key
+  inline static constexpr double kMaxHeading = 3600;  // deg, |heading|
 
   // `initial_speed`: the speed before any key. `quit` is set by 'q'.
   OperatorConsole(double initial_speed, std::atomic<bool>* quit);

@@ -93,6 +93,26 @@ TEST(OperatorConsoleTest, UdpOperatorMessages) {
             "speed: expected a number in [-2, 2] m/s, found \"9\"");
 }
 
+// The heading, by key and by message: OperatorCommand::target_heading (rad).
+TEST(OperatorConsoleTest, HeadingFromKeysAndMessages) {
+  std::atomic<bool> quit{false};
+  OperatorConsole console(0.3, &quit);
+  console.HandleKey('[');
+  console.HandleKey('[');
+  EXPECT_DOUBLE_EQ(console.state().heading_deg, 20);
+  EXPECT_NEAR(console.Command().target_heading, 20 * M_PI / 180, 1e-15);
+  console.HandleKey(']');
+  EXPECT_DOUBLE_EQ(console.state().heading_deg, 10);
+  EXPECT_EQ(console.HandleMessage("MRLO-OP 1 heading -45"), "");
+  EXPECT_NEAR(console.Command().target_heading, -M_PI / 4, 1e-15);
+  EXPECT_EQ(console.HandleMessage("MRLO-OP 1 heading nan"),
+            "heading: expected a number in [-3600, 3600] deg, found \"nan\"");
+  EXPECT_EQ(console.HandleMessage("MRLO-OP 1 heading 1e9"),
+            "heading: expected a number in [-3600, 3600] deg, found \"1e9\"");
+  EXPECT_NEAR(console.Command().target_heading, -M_PI / 4, 1e-15);
+  EXPECT_DOUBLE_EQ(console.Command().target_speed, 0.3);
+}
+
 TEST(OperatorConsoleTest, StatusLineShowsModeSpeedFaultsAndCounters) {
   OperatorState state;
   state.speed = 0.3;
