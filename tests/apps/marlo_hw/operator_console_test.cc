@@ -116,6 +116,7 @@ TEST(OperatorConsoleTest, HeadingFromKeysAndMessages) {
 TEST(OperatorConsoleTest, StatusLineShowsModeSpeedFaultsAndCounters) {
   OperatorState state;
   state.speed = 0.3;
+  state.heading_deg = -20;
   systems::HardwareStatus hardware;
   hardware.commands_sent = 1200;
   hardware.packets_accepted = 1190;
@@ -124,8 +125,8 @@ TEST(OperatorConsoleTest, StatusLineShowsModeSpeedFaultsAndCounters) {
       std::make_shared<std::vector<systems::FaultRecord>>(std::vector<systems::FaultRecord>{
           {"watchdog", "x", 1.0, 0.0, systems::CommandMode::kDamping, true}});
   EXPECT_EQ(OperatorStatusLine(state, "walk", 0.28, hardware),
-            "walk | v_cmd +0.30 v_meas +0.28 m/s | damping | faults 1 open: watchdog | sent 1200 "
-            "acc 1190 drop 0 ooo 0 bad 0");
+            "walk | v_cmd +0.30 v_meas +0.28 m/s | heading -20 deg | damping | faults 1 open: "
+            "watchdog | sent 1200 acc 1190 drop 0 ooo 0 bad 0");
 }
 
 }  // namespace
