@@ -7,9 +7,9 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <system_error>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace marlo::systems {
 
@@ -32,8 +32,8 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
     std::error_code error;
     fs::create_directories(path.parent_path(), error);
     if (error) {
-      throw std::runtime_error("cannot write '" + path.string() + "': cannot create its folder: " +
-                               error.message());
+      throw std::runtime_error("cannot write '" + path.string() +
+                               "': cannot create its folder: " + error.message());
     }
   }
   // Unique per process and per call, so threads writing side by side (a
