@@ -12,7 +12,6 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Shared libraries keep each library's private dependencies (Simbody, urdfdom,
 # libsvm) out of the exported link interface.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -23,6 +22,11 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(GNUInstallDirs)
+# Installed programs and libraries find the project's libraries beside them
+# (CMAKE_INSTALL_LIBDIR is only defined from GNUInstallDirs on).
+file(RELATIVE_PATH marlo_libdir_from_bindir "/prefix/${CMAKE_INSTALL_BINDIR}"
+     "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${marlo_libdir_from_bindir}")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MarloDependencies)
 include(MarloHelpers)

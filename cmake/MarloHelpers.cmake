@@ -53,15 +53,26 @@ function(marlo_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  set(sanitizer_properties)
+  if(MARLO_SANITIZER_ENVIRONMENT)
+    set(sanitizer_properties ENVIRONMENT "${MARLO_SANITIZER_ENVIRONMENT}")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${sanitizer_properties})
 endfunction()
+
+# Under the sanitize preset, each test's sanitizer options: the leak
+# suppressions of the libraries the project calls (tests/sanitizers/lsan.supp).
+set(MARLO_SANITIZER_ENVIRONMENT "")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(MARLO_SANITIZER_ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+endif()
 
 function(marlo_add_app name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
-  target_compile_definitions(${name} PRIVATE MARLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   marlo_warnings(${name})
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()

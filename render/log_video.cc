@@ -72,6 +72,7 @@ LogVideoResult RenderLogVideo(const plants::RobotDescription& robot, const plant
                                                   : options.output.parent_path());
 
   LogVideoResult result;
+  result.warnings = renderer.warnings();
   for (std::size_t k = 0; k < times.size(); ++k) {
     const RobotLogSample sample = log.At(times[k]);
     const SceneFrame frame =

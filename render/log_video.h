@@ -36,6 +36,7 @@ struct LogVideoResult {
   double render_seconds = 0;  // wall time inside OffscreenRenderer::Render
   double total_seconds = 0;   // wall time of the whole job, encoding included
   std::vector<std::filesystem::path> stills;
+  std::vector<std::string> warnings;  // the renderer's (OffscreenRenderer::warnings)
 };
 
 // Name of the still of frame `index`: "<output stem>_<index, 6 digits>.png".

@@ -199,6 +199,14 @@ struct OffscreenRenderer::Impl {
       DrawableLink drawable{link.name, {}};
       for (std::size_t i = 0; i < link.visuals.size(); ++i) {
         const plants::VisualShape& visual = link.visuals[i];
+        if (visual.kind == plants::VisualShape::Kind::kMesh && visual.mesh_missing) {
+          warnings.push_back("link '" + link.name + "' visual " + std::to_string(i) + ": mesh \"" +
+                             visual.mesh_file + "\" was not found; drawn as a placeholder cube");
+          drawable.shapes.push_back(
+              {std::make_unique<GlMesh>(MakeBoxMesh(Eigen::Vector3d::Constant(kPlaceholderSize))),
+               visual.origin, visual.rgba.cast<float>()});
+          continue;
+        }
         drawable.shapes.push_back({std::make_unique<GlMesh>(MeshForVisual(link, i, visual)),
                                    visual.origin, visual.rgba.cast<float>()});
       }
@@ -447,6 +455,7 @@ struct OffscreenRenderer::Impl {
   std::vector<DrawableLink> links;
   std::set<std::string> link_names;
   std::string robot_name;
+  std::vector<std::string> warnings;
   std::unique_ptr<GlMesh> terrain_mesh;
   Eigen::Vector2d terrain_centre = Eigen::Vector2d::Zero();
   int terrain_rebuilds = 0;
@@ -477,6 +486,8 @@ std::size_t OffscreenRenderer::terrain_triangle_count() const {
 }
 
 int OffscreenRenderer::terrain_rebuild_count() const { return impl_->terrain_rebuilds; }
+
+const std::vector<std::string>& OffscreenRenderer::warnings() const { return impl_->warnings; }
 
 std::string OffscreenRenderer::gl_description() const {
   impl_->context.MakeCurrent();

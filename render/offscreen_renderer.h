@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "plants/model/robot_description.h"
 #include "render/camera.h"
@@ -24,10 +25,15 @@ namespace marlo::render {
 
 class OffscreenRenderer {
  public:
+  // The side of the cube drawn for a missing mesh, m.
+  static constexpr double kPlaceholderSize = 0.05;
+
   // An empty terrain height draws no ground. Throws std::invalid_argument
   // for bad options or a visual shape with a bad size (naming link and
   // shape), std::runtime_error if a mesh file cannot be read (naming the
-  // link and file) or the OpenGL context cannot be created.
+  // link and file) or the OpenGL context cannot be created. A mesh the
+  // loader did not find (VisualShape::mesh_missing) is drawn as a
+  // placeholder, a kPlaceholderSize cube, and listed in warnings().
   OffscreenRenderer(const plants::RobotDescription& robot, TerrainSurface terrain,
                     RenderOptions options = {});
   OffscreenRenderer(const plants::RobotDescription& robot, HeightFunction terrain,
@@ -44,6 +50,8 @@ class OffscreenRenderer {
   // The camera Render uses for `frame` (for projecting points in tests).
   Camera CameraFor(const SceneFrame& frame) const;
   const RenderOptions& options() const;
+  // One message per visual drawn as a placeholder (naming link and file).
+  const std::vector<std::string>& warnings() const;
   // GL_RENDERER and GL_VERSION of the context, e.g. "llvmpipe (LLVM 15.0.6,
   // 256 bits), 4.5 (Core Profile) Mesa 22.3.6", for reports.
   std::string gl_description() const;

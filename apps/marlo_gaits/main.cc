@@ -10,7 +10,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/common/gnuplot_figure.h"
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -26,11 +25,14 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include "apps/common/gnuplot_figure.h"
 
 #include "gait/gait_builder.h"
 #include "gait/gait_library.h"
 #include "gait/gait_spec.h"
 #include "gait/gait_verifier.h"
+#include "plants/model/marlo_kinematics.h"
+#include "plants/model/models_folder.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/rigid/planar_rigid_model.h"
 
@@ -89,7 +91,7 @@ class ProgressBar {
   int last_bucket_ = -1;
 };
 
-fs::path DefaultModel() { return fs::path(MARLO_SOURCE_DIR) / "models/marlo/marlo.urdf"; }
+fs::path DefaultModel() { return plants::ShippedModelsFolder() / plants::kMarloUrdfInModels; }
 
 std::pair<int, int> ParseShard(const std::string& text) {
   const std::size_t slash = text.find('/');

@@ -23,6 +23,7 @@
 
 #include "apps/marlo_render/synthetic_walk.h"
 #include "plants/model/marlo_kinematics.h"
+#include "plants/model/models_folder.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/terrain/terrain.h"
 #include "plants/terrain/terrain_yaml.h"
@@ -47,10 +48,7 @@ std::filesystem::path ResolveScenarioPath(const std::filesystem::path& scenario,
       scenario.parent_path().empty() ? std::filesystem::path(".") : scenario.parent_path();
   const std::filesystem::path beside = folder / named;
   if (std::filesystem::exists(beside)) return beside;
-  const char* models_env = std::getenv("MARLO_MODELS_DIR");
-  const std::filesystem::path models = models_env != nullptr
-                                           ? std::filesystem::path(models_env)
-                                           : std::filesystem::path(MARLO_SOURCE_DIR) / "models";
+  const std::filesystem::path models = marlo::plants::ShippedModelsFolder();
   if (std::filesystem::exists(models / named)) return models / named;
   throw std::runtime_error("scenario " + scenario.string() + ": " + key + " '" + value +
                            "' found neither in " + folder.string() + " nor in " + models.string());
@@ -164,7 +162,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Render a MARLO simulation log to an H.264 video, off-screen (OSMesa)."};
   std::filesystem::path log_path, scenario_path, terrain_path, output, png_folder;
   std::filesystem::path urdf_path =
-      std::filesystem::path(MARLO_SOURCE_DIR) / marlo::plants::kMarloUrdfRelativePath;
+      marlo::plants::ShippedModelsFolder() / marlo::plants::kMarloUrdfInModels;
   render::LogVideoOptions video;
   render::RenderOptions& options = video.render;
   std::string camera_mode = "side";
@@ -253,6 +251,8 @@ int main(int argc, char** argv) {
       };
     }
     const render::LogVideoResult result = render::RenderLogVideo(robot, &terrain, log, video);
+    for (const std::string& warning : result.warnings)
+      std::fprintf(stderr, "marlo-render: warning: %s\n", warning.c_str());
     if (!quiet) {
       std::printf(
           "marlo-render: %d frames (%s terrain) in %.1f s, %.1f ms per frame rendering%s%s\n",

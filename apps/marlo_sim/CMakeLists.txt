@@ -11,8 +11,6 @@ marlo_add_library(marlo_sim_core
     fall_monitor.cc
   PUBLIC_DEPS marlo_systems marlo_terrain marlo_plants_simbody
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
-# Relative paths in scenarios fall back to the repository's models/ folder.
-target_compile_definitions(marlo_sim_core PRIVATE MARLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TARGET marlo_diagrams AND EXISTS "${PROJECT_SOURCE_DIR}/diagrams/walking_simulation.cc")
   marlo_add_library(marlo_sim_lib

@@ -33,6 +33,8 @@ void RenderVideo(const marlo::sim::Scenario& scenario, const std::filesystem::pa
   marlo::render::LogVideoOptions options;
   options.output = video.is_absolute() ? video : out_dir / video;
   const auto result = marlo::render::RenderLogVideo(robot, &scenario.terrain, log, options);
+  for (const std::string& warning : result.warnings)
+    std::cerr << "marlo-sim: warning: " << warning << "\n";
   std::cerr << "marlo-sim: wrote " << options.output.string() << " (" << result.frames
             << " frames, " << result.total_seconds << " s)\n";
 }

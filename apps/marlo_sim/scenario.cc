@@ -9,11 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "plants/model/models_folder.h"
 #include "plants/terrain/terrain_yaml.h"
-
-#ifndef MARLO_SOURCE_DIR
-#define MARLO_SOURCE_DIR "."
-#endif
 
 namespace marlo::sim {
 namespace {
@@ -395,12 +392,7 @@ void ReadPlantOptions(const Reader& reader, const YAML::Node& map,
 
 }  // namespace
 
-fs::path DefaultModelsDir() {
-  if (const char* dir = std::getenv("MARLO_MODELS_DIR"); dir != nullptr && *dir != '\0') {
-    return dir;
-  }
-  return fs::path(MARLO_SOURCE_DIR) / "models";
-}
+fs::path DefaultModelsDir() { return plants::ShippedModelsFolder(); }
 
 Scenario LoadScenario(const fs::path& file) { return LoadScenario(file, DefaultModelsDir()); }
 

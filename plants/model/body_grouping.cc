@@ -64,6 +64,16 @@ BodyGrouping GroupBodies(const RobotDescription& robot, const MultibodyOptions& 
       throw std::invalid_argument(Where(robot) + ": joint '" + joint.name + "' has parent '" +
                                   joint.parent +
                                   "' listed after it (joints must be in tree order)");
+    // Both engines set and report a joint by one coordinate (the root's
+    // mobility is RootMobility's, not a joint's), so a multi-dof joint below
+    // the root has no way in: refused rather than half set.
+    if (g.IsMobile(joint) &&
+        (joint.type == Joint::Type::kFloating || joint.type == Joint::Type::kPlanar))
+      throw std::invalid_argument(
+          Where(robot) + ": joint '" + joint.name + "' is " +
+          (joint.type == Joint::Type::kFloating ? "floating" : "planar") +
+          ", below the root link: the engines support a multi-dof mobility only as the root's "
+          "(MultibodyOptions::root); make it fixed, lock it, or make its child the root");
     g.group_of[joint.child] =
         g.IsMobile(joint)
             ? BodyGrouping::Group{joint.child, Eigen::Isometry3d::Identity()}

@@ -72,7 +72,8 @@ struct BodyGrouping {
 
 // Throws std::invalid_argument naming the element: a locked joint the robot
 // does not have, joints out of tree order, a link not connected to the root,
-// a rotor on a joint that is not revolute, a rotor larger than its housing.
+// a floating or planar joint below the root (not locked), a rotor on a joint
+// that is not revolute, a rotor larger than its housing.
 BodyGrouping GroupBodies(const RobotDescription& robot, const MultibodyOptions& options);
 
 }  // namespace marlo::plants

@@ -23,8 +23,10 @@ namespace marlo::plants {
 
 enum class Side { kLeft, kRight };
 
-// Relative to the project's source root.
+// Relative to the project's source root, and to the models folder
+// (plants/model/models_folder.h).
 inline constexpr char kMarloUrdfRelativePath[] = "models/marlo/marlo.urdf";
+inline constexpr char kMarloUrdfInModels[] = "marlo/marlo.urdf";
 inline constexpr char kMarloTorsoLink[] = "torso";
 
 struct MarloLegNames {

@@ -31,15 +31,19 @@ struct VisualShape {
   // Box: full side lengths. Cylinder: (radius, length, 0), axis along local z.
   // Sphere: (radius, 0, 0). Mesh: scale.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
-  std::string mesh_file;                                     // absolute path, for kMesh
+  std::string mesh_file;  // absolute path, for kMesh (as written in the URDF when missing)
+  // A mesh the loader could not find (see RobotDescription::warnings): the
+  // dynamics do not need it; the renderer draws a placeholder.
+  bool mesh_missing = false;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};
 };
 
 struct Link {
   std::string name;
-  // False for a link without <inertial> (a massless frame such as a fixed
-  // base); its `inertial` is then all zeros.
+  // False for a link without <inertial>, or with a zero mass and zero
+  // inertia (a massless frame such as a fixed base or a tool flange); its
+  // `inertial` is then all zeros.
   bool has_inertial = false;
   Inertial inertial;
   std::vector<VisualShape> visuals;
@@ -100,6 +104,9 @@ struct RobotDescription {
   std::vector<LoopClosure> loops;
   std::vector<Actuator> actuators;
   std::vector<ContactSphere> contacts;
+  // What loaded but deserves a word, one message each, e.g. a visual mesh
+  // that was not found (naming the link and the file).
+  std::vector<std::string> warnings;
 
   // Look-ups by name; each throws std::out_of_range naming what is missing.
   const Link& link(const std::string& name) const;

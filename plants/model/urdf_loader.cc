@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -254,6 +255,7 @@ class MessageCollector : public console_bridge::OutputHandler {
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_.push_back(text);
   }
+  const std::vector<std::string>& messages() const { return messages_; }
   std::string Joined() const {
     std::string all;
     for (const std::string& m : messages_) all += (all.empty() ? "" : "; ") + m;
@@ -264,8 +266,16 @@ class MessageCollector : public console_bridge::OutputHandler {
   std::vector<std::string> messages_;
 };
 
-urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const ErrorContext& context,
-                                               const std::string& text) {
+struct UrdfdomResult {
+  urdf::ModelInterfaceSharedPtr model;
+  // What urdfdom logged while still returning a model: it drops a bad
+  // <inertial> number to a zeroed inertial, logging the number and then
+  // "Could not parse inertial element for Link [NAME]".
+  std::map<std::string, std::string> inertial_error_of_link;
+  std::vector<std::string> other_messages;
+};
+
+UrdfdomResult ParseWithUrdfdom(const ErrorContext& context, const std::string& text) {
   // console_bridge's handler is process-global.
   static std::mutex mutex;
   std::lock_guard lock(mutex);
@@ -284,7 +294,22 @@ urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const ErrorContext& context,
     if (!exception_text.empty()) what += (what.empty() ? "" : "; ") + exception_text;
     context.Fail("URDF parser", what.empty() ? "the file is not a valid URDF" : what);
   }
-  return model;
+  UrdfdomResult result;
+  result.model = model;
+  const std::string inertial_marker = "Could not parse inertial element for Link [";
+  std::string pending;
+  for (const std::string& message : collector.messages()) {
+    pending += (pending.empty() ? "" : "; ") + message;
+    const std::size_t at = message.find(inertial_marker);
+    const std::size_t end = message.rfind(']');
+    if (at != std::string::npos && end != std::string::npos && end > at) {
+      const std::size_t begin = at + inertial_marker.size();
+      result.inertial_error_of_link[message.substr(begin, end - begin)] = pending;
+      pending.clear();
+    }
+  }
+  if (!pending.empty()) result.other_messages.push_back(pending);
+  return result;
 }
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
@@ -294,6 +319,13 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   result.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
   result.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return result;
+}
+
+// A zero mass with an all-zero inertia: a massless frame (tool0, a foot
+// frame), the same as a link without <inertial>.
+bool IsMassless(const urdf::Inertial& in) {
+  return in.mass == 0 && in.ixx == 0 && in.iyy == 0 && in.izz == 0 && in.ixy == 0 && in.ixz == 0 &&
+         in.iyz == 0;
 }
 
 Inertial ConvertInertial(const ErrorContext& context, const XMLElement& link_element,
@@ -330,25 +362,71 @@ Inertial ConvertInertial(const ErrorContext& context, const XMLElement& link_ele
   return result;
 }
 
-std::string ResolveMeshPath(const ErrorContext& context, const XMLElement& link_element,
-                            const std::string& file_name, const std::filesystem::path& base_dir) {
-  std::string name = file_name;
-  const std::string file_scheme = "file://";
-  if (name.rfind(file_scheme, 0) == 0) name = name.substr(file_scheme.size());
-  if (name.find("://") != std::string::npos) {
-    context.Fail(
-        Describe(link_element) + " <visual> <mesh>",
-        "cannot resolve \"" + file_name +
-            "\": only plain paths (relative to the URDF's folder) and file:// are supported");
+// Mesh look-up: the URDF's folder for relative names, the package path for
+// package:// names.
+struct MeshSearch {
+  std::filesystem::path base_dir;
+  std::vector<std::filesystem::path> package_path;
+};
+
+std::vector<std::filesystem::path> PackagePath(const UrdfLoadOptions& options) {
+  std::vector<std::filesystem::path> folders = options.package_path;
+  if (const char* ros = std::getenv("ROS_PACKAGE_PATH"); ros != nullptr) {
+    std::string entries = ros;
+    for (std::size_t begin = 0; begin <= entries.size();) {
+      const std::size_t end = std::min(entries.find(':', begin), entries.size());
+      if (end > begin) folders.emplace_back(entries.substr(begin, end - begin));
+      begin = end + 1;
+    }
   }
-  std::filesystem::path path(name);
-  if (path.is_relative()) path = std::filesystem::absolute(base_dir / path);
-  return path.lexically_normal().string();
+  return folders;
 }
 
-std::vector<VisualShape> ConvertVisuals(const ErrorContext& context, const XMLElement& link_element,
-                                        const urdf::Link& link,
-                                        const std::filesystem::path& base_dir) {
+// The resolved mesh, or nullopt with `why` saying where it was looked for.
+std::optional<std::filesystem::path> ResolveMeshPath(const std::string& file_name,
+                                                     const MeshSearch& search, std::string& why) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  std::string name = file_name;
+  const std::string file_scheme = "file://";
+  const std::string package_scheme = "package://";
+  if (name.rfind(file_scheme, 0) == 0) name = name.substr(file_scheme.size());
+  if (name.rfind(package_scheme, 0) == 0) {
+    const std::string rest = name.substr(package_scheme.size());
+    const std::size_t slash = rest.find('/');
+    const std::string package = rest.substr(0, slash);
+    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    std::string tried;
+    for (const fs::path& folder : search.package_path) {
+      std::vector<fs::path> candidates{folder / package / inside};
+      if (folder.filename() == package ||
+          (folder.filename().empty() && folder.parent_path().filename() == package))
+        candidates.push_back(folder / inside);
+      for (const fs::path& candidate : candidates) {
+        const fs::path path = fs::absolute(candidate).lexically_normal();
+        if (fs::is_regular_file(path, error)) return path;
+        tried += (tried.empty() ? "" : ", ") + path.string();
+      }
+    }
+    why = search.package_path.empty()
+              ? "no package path to look in (ROS_PACKAGE_PATH, or the package path option)"
+              : "not found as " + tried;
+    return std::nullopt;
+  }
+  if (name.find("://") != std::string::npos) {
+    why = "only plain paths, file:// and package:// are looked up";
+    return std::nullopt;
+  }
+  fs::path path(name);
+  if (path.is_relative()) path = fs::absolute(search.base_dir / path);
+  path = path.lexically_normal();
+  if (fs::is_regular_file(path, error)) return path;
+  why = "no such file " + path.string();
+  return std::nullopt;
+}
+
+std::vector<VisualShape> ConvertVisuals(const urdf::Link& link, const MeshSearch& search,
+                                        std::vector<std::string>& warnings) {
   std::vector<VisualShape> shapes;
   for (const urdf::VisualSharedPtr& visual : link.visual_array) {
     if (!visual || !visual->geometry) continue;
@@ -381,7 +459,16 @@ std::vector<VisualShape> ConvertVisuals(const ErrorContext& context, const XMLEl
         const auto& mesh = static_cast<const urdf::Mesh&>(*visual->geometry);
         shape.kind = VisualShape::Kind::kMesh;
         shape.size = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-        shape.mesh_file = ResolveMeshPath(context, link_element, mesh.filename, base_dir);
+        std::string why;
+        if (const auto path = ResolveMeshPath(mesh.filename, search, why)) {
+          shape.mesh_file = path->string();
+        } else {
+          shape.mesh_file = mesh.filename;
+          shape.mesh_missing = true;
+          warnings.push_back("link '" + link.name + "': visual mesh \"" + mesh.filename +
+                             "\" not found (" + why +
+                             "); the dynamics do not need it, rendering draws a placeholder");
+        }
         break;
       }
     }
@@ -447,6 +534,18 @@ Joint ConvertJoint(const ErrorContext& context, const XMLElement& joint_element,
   if (in.dynamics) {
     joint.damping = in.dynamics->damping;
     joint.friction = in.dynamics->friction;
+    if (!(joint.damping >= 0) || !std::isfinite(joint.damping)) {
+      context.Fail(Describe(joint_element) + " <dynamics>",
+                   "damping must be a finite number >= 0, found " + FormatNumber(joint.damping));
+    }
+    // Neither engine models Coulomb joint friction; ignoring it would
+    // simulate a different robot without a word.
+    if (joint.friction != 0) {
+      context.Fail(Describe(joint_element) + " <dynamics>",
+                   "friction " + FormatNumber(joint.friction) +
+                       " is not modelled (joint Coulomb friction; damping is): set it to 0 or "
+                       "remove it");
+    }
   }
   return joint;
 }
@@ -547,7 +646,7 @@ ContactSphere ParseContact(const ErrorContext& context, const XMLElement& elemen
 }
 
 RobotDescription Parse(const std::string& text, const std::string& source,
-                       const std::filesystem::path& base_dir) {
+                       const std::filesystem::path& base_dir, const UrdfLoadOptions& options) {
   const ErrorContext context(source);
   tinyxml2::XMLDocument document;
   if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
@@ -560,9 +659,13 @@ RobotDescription Parse(const std::string& text, const std::string& source,
                                      (robot ? robot->Name() : "nothing") + ">");
   }
   const TreeElements tree = CheckTree(context, *robot);
-  const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(context, text);
+  const UrdfdomResult parsed = ParseWithUrdfdom(context, text);
+  const urdf::ModelInterfaceSharedPtr& model = parsed.model;
+  const MeshSearch search{base_dir, PackagePath(options)};
 
   RobotDescription description;
+  for (const std::string& message : parsed.other_messages)
+    description.warnings.push_back("URDF parser: " + message);
   description.name = model->getName();
   description.source_file = source;
   description.root_link = tree.root;
@@ -573,11 +676,15 @@ RobotDescription Parse(const std::string& text, const std::string& source,
     if (!in) context.Fail(element, "the URDF parser dropped this link");
     Link link;
     link.name = name;
-    if (in->inertial) {
+    if (const auto error = parsed.inertial_error_of_link.find(name);
+        error != parsed.inertial_error_of_link.end()) {
+      context.Fail(Describe(element) + " <inertial>", error->second);
+    }
+    if (in->inertial && !IsMassless(*in->inertial)) {
       link.has_inertial = true;
       link.inertial = ConvertInertial(context, element, *in->inertial);
     }
-    link.visuals = ConvertVisuals(context, element, *in, base_dir);
+    link.visuals = ConvertVisuals(*in, search, description.warnings);
     description.links.push_back(std::move(link));
   };
 
@@ -634,7 +741,8 @@ RobotDescription Parse(const std::string& text, const std::string& source,
 
 }  // namespace
 
-RobotDescription LoadRobotDescription(const std::filesystem::path& urdf) {
+RobotDescription LoadRobotDescription(const std::filesystem::path& urdf,
+                                      const UrdfLoadOptions& options) {
   const std::string source = urdf.string();
   std::error_code error;
   if (!std::filesystem::is_regular_file(urdf, error)) {
@@ -645,12 +753,12 @@ RobotDescription LoadRobotDescription(const std::filesystem::path& urdf) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in.good() && !in.eof()) throw UrdfError(source + ": cannot read the URDF: read error");
-  return Parse(text.str(), source, urdf.parent_path().empty() ? "." : urdf.parent_path());
+  return Parse(text.str(), source, urdf.parent_path().empty() ? "." : urdf.parent_path(), options);
 }
 
-RobotDescription ParseRobotDescription(const std::string& urdf_text,
-                                       const std::string& source_name) {
-  return Parse(urdf_text, source_name, std::filesystem::current_path());
+RobotDescription ParseRobotDescription(const std::string& urdf_text, const std::string& source_name,
+                                       const UrdfLoadOptions& options) {
+  return Parse(urdf_text, source_name, std::filesystem::current_path(), options);
 }
 
 }  // namespace marlo::plants

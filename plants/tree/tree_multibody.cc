@@ -45,12 +45,6 @@ void TreeMultibody::Build(const RobotDescription& robot) {
   total_mass_ = robot.total_mass();
   const auto& group_of = grouping.group_of;
   auto mobile = [&](const Joint& j) { return grouping.IsMobile(j); };
-  for (const Joint& joint : robot.joints)
-    if (mobile(joint) &&
-        (joint.type == Joint::Type::kFloating || joint.type == Joint::Type::kPlanar))
-      throw std::invalid_argument("TreeMultibody: " + Where(robot) + ": joint '" + joint.name +
-                                  "' is floating or planar; the joint-space engine supports "
-                                  "them only as the root's mobility");
   const bool welded = o.root == RootMobility::kWelded;
 
   // Loops: the dependent hinges.
@@ -236,7 +230,10 @@ void TreeMultibody::Build(const RobotDescription& robot) {
   M_tree_ = Eigen::MatrixXd::Zero(nt_, nt_);
   MT_ = Eigen::MatrixXd::Zero(nt_, nu_);
   M_ = Eigen::MatrixXd::Zero(nu_, nu_);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(nu_);
+  // An Eigen LLT's status is unset until it has factorized something, and
+  // copying the model (the plant copies its state) copies that status: start
+  // from the identity's factorization so a copy never reads an unset value.
+  llt_.compute(Eigen::MatrixXd::Identity(nu_, nu_));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(nq_);
   if (floating_ && root_nq_ == 7) q(3) = 1;
   SetState(q, Eigen::VectorXd::Zero(nu_));

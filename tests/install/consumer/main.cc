@@ -1,6 +1,10 @@
-// A program outside the project that uses the installed framework.
+// A program outside the project that uses the installed framework and the
+// installed models.
 #include <iostream>
 
+#include "plants/model/marlo_kinematics.h"
+#include "plants/model/models_folder.h"
+#include "plants/model/urdf_loader.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/primitives/constant_vector_source.h"
 #include "systems/primitives/gain.h"
@@ -15,5 +19,12 @@ int main() {
   auto diagram = builder.Build();
   auto context = diagram->CreateDefaultContext();
   std::cout << "y = " << diagram->get_output_port(0).Eval(*context)[0] << "\n";
+
+  const auto models = marlo::plants::ShippedModelsFolder();
+  const auto robot =
+      marlo::plants::LoadRobotDescription(models / marlo::plants::kMarloUrdfInModels);
+  std::cout << "models = " << models.string() << "\n"
+            << "links = " << robot.links.size() << "\n"
+            << "targets = " << MARLO_EXPORTED_TARGETS << "\n";
   return 0;
 }

@@ -15,6 +15,7 @@ namespace marlo::plants {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 const std::filesystem::path kSourceDir = MARLO_SOURCE_DIR;
@@ -178,16 +179,77 @@ TEST_F(TempUrdfs, OrdersJointsParentsFirstWhateverTheFileOrder) {
   EXPECT_EQ(robot.links[2].name, "lower");
 }
 
+std::string MeshLink(const std::string& name, const std::string& file) {
+  return "  <link name=\"" + name + "\">\n    <visual>\n      <geometry><mesh filename=\"" + file +
+         "\" scale=\"1 2 3\"/></geometry>\n    </visual>\n  </link>\n";
+}
+
 TEST_F(TempUrdfs, ResolvesRelativeMeshPathsAgainstTheUrdfFolder) {
-  const std::string text = Robot(
-      "  <link name=\"base\">\n    <visual>\n      <geometry><mesh filename=\"meshes/a.stl\" "
-      "scale=\"1 2 3\"/></geometry>\n    </visual>\n  </link>\n");
-  const RobotDescription robot = LoadRobotDescription(Write("mesh.urdf", text));
+  std::filesystem::create_directories(dir_ / "meshes");
+  Write("meshes/a.stl", "solid a\nendsolid a\n");
+  const RobotDescription robot =
+      LoadRobotDescription(Write("mesh.urdf", Robot(MeshLink("base", "meshes/a.stl"))));
   ASSERT_EQ(robot.links[0].visuals.size(), 1u);
   EXPECT_EQ(robot.links[0].visuals[0].kind, VisualShape::Kind::kMesh);
   EXPECT_EQ(robot.links[0].visuals[0].mesh_file,
             (dir_ / "meshes/a.stl").lexically_normal().string());
+  EXPECT_FALSE(robot.links[0].visuals[0].mesh_missing);
   EXPECT_TRUE(robot.links[0].visuals[0].size.isApprox(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_TRUE(robot.warnings.empty());
+}
+
+// A visual mesh that cannot be found (a relative path that does not exist, an
+// unknown package, a scheme the loader does not fetch) loads with a warning
+// naming the link and the file: the dynamics do not need visuals.
+TEST_F(TempUrdfs, AMissingVisualMeshLoadsWithAWarning) {
+  ::unsetenv("ROS_PACKAGE_PATH");
+  const RobotDescription robot = LoadRobotDescription(Write(
+      "missing.urdf",
+      Robot(LinkXml("base") + MeshLink("arm", "meshes/absent.stl") +
+            PinJoint("pin", "base", "arm") + MeshLink("hand", "package://nowhere/hand.dae") +
+            PinJoint("wrist", "arm", "hand") + MeshLink("tip", "https://example.com/tip.stl") +
+            PinJoint("tip_pin", "hand", "tip"))));
+  ASSERT_EQ(robot.warnings.size(), 3u);
+  EXPECT_THAT(robot.warnings[0],
+              HasSubstr("link 'arm': visual mesh \"meshes/absent.stl\" not found"));
+  EXPECT_THAT(robot.warnings[0],
+              HasSubstr("no such file " + (dir_ / "meshes/absent.stl").string()));
+  EXPECT_THAT(robot.warnings[1],
+              HasSubstr("link 'hand': visual mesh \"package://nowhere/hand.dae\""));
+  EXPECT_THAT(robot.warnings[1], HasSubstr("no package path to look in"));
+  EXPECT_THAT(robot.warnings[2], HasSubstr("link 'tip'"));
+  EXPECT_THAT(robot.warnings[2], HasSubstr("rendering draws a placeholder"));
+  EXPECT_TRUE(robot.link("arm").visuals[0].mesh_missing);
+  EXPECT_EQ(robot.link("hand").visuals[0].mesh_file, "package://nowhere/hand.dae");
+}
+
+// package://NAME/PATH: through the loader's package path (a folder holding
+// the package, or the package's own folder), then ROS_PACKAGE_PATH.
+TEST_F(TempUrdfs, ResolvesPackageMeshesThroughTheSearchPath) {
+  std::filesystem::create_directories(dir_ / "share/arm_description/meshes");
+  const std::filesystem::path mesh =
+      Write("share/arm_description/meshes/arm.stl", "solid a\nendsolid a\n");
+  const std::filesystem::path urdf =
+      Write("package.urdf", Robot(MeshLink("base", "package://arm_description/meshes/arm.stl")));
+  ::unsetenv("ROS_PACKAGE_PATH");
+  for (const std::filesystem::path& folder :
+       {dir_ / "share", dir_ / "share/arm_description", dir_ / "share/arm_description/"}) {
+    const RobotDescription robot =
+        LoadRobotDescription(urdf, {.package_path = {dir_ / "elsewhere", folder}});
+    EXPECT_EQ(robot.links[0].visuals[0].mesh_file, mesh.string()) << folder;
+    EXPECT_TRUE(robot.warnings.empty()) << folder;
+  }
+  ::setenv("ROS_PACKAGE_PATH", (dir_.string() + "/elsewhere::" + (dir_ / "share").string()).c_str(),
+           1);
+  const RobotDescription from_ros = LoadRobotDescription(urdf);
+  ::unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_EQ(from_ros.links[0].visuals[0].mesh_file, mesh.string());
+  const RobotDescription not_found =
+      LoadRobotDescription(urdf, {.package_path = {dir_ / "elsewhere"}});
+  ASSERT_EQ(not_found.warnings.size(), 1u);
+  EXPECT_THAT(
+      not_found.warnings[0],
+      HasSubstr("not found as " + (dir_ / "elsewhere/arm_description/meshes/arm.stl").string()));
 }
 
 TEST_F(TempUrdfs, MissingFile) {
@@ -259,6 +321,58 @@ TEST_F(TempUrdfs, NonPositiveMass) {
   EXPECT_THAT(LoadError(Robot(LinkXml("base", R"(<mass value="-2.5"/>
       <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>)"))),
               HasSubstr("mass must be > 0, found -2.5"));
+}
+
+// A zero mass with a zero inertia is a massless frame (tool0, a foot frame),
+// as if the link had no <inertial>; a zero mass with an inertia is not.
+TEST_F(TempUrdfs, AZeroMassWithZeroInertiaIsAMasslessFrame) {
+  const std::string zero_inertial = R"(<origin xyz="0 0 0.1"/>
+      <mass value="0.0"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0.0"/>)";
+  const RobotDescription robot = LoadRobotDescription(Write(
+      "frames.urdf", Robot(LinkXml("base") + LinkXml("tool0", zero_inertial) +
+                           "  <joint name=\"flange\" type=\"fixed\">\n    <parent link=\"base\"/>\n"
+                           "    <child link=\"tool0\"/>\n  </joint>\n")));
+  EXPECT_FALSE(robot.link("tool0").has_inertial);
+  EXPECT_EQ(robot.link("tool0").inertial.mass, 0);
+  EXPECT_DOUBLE_EQ(robot.total_mass(), 1.0);
+  EXPECT_THAT(LoadError(Robot(LinkXml("base", R"(<mass value="0"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="1e-6"/>)"))),
+              HasSubstr("mass must be > 0, found 0"));
+}
+
+// urdfdom logs a bad number inside <inertial> and zeroes the inertial; its
+// message is the error, not "mass must be > 0" (nor, for a zeroed inertial,
+// a massless frame).
+TEST_F(TempUrdfs, ABadInertialNumberIsReportedWithUrdfdomsMessage) {
+  const std::string nan_mass = LoadError(Robot(LinkXml("base", R"(<mass value="nan"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>)")));
+  EXPECT_THAT(nan_mass, HasSubstr("<link name=\"base\"> (line"));
+  EXPECT_THAT(nan_mass, HasSubstr("Inertial: mass [nan] is not a float"));
+  EXPECT_THAT(nan_mass, Not(HasSubstr("mass must be > 0")));
+  const std::string bad_inertia = LoadError(Robot(LinkXml("base", R"(<mass value="0"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="zero" izz="0"/>)")));
+  EXPECT_THAT(bad_inertia, HasSubstr("inertia element iyz is not a valid double"));
+}
+
+// Neither engine models Coulomb joint friction: a non-zero friction is
+// refused rather than silently ignored; 0 (what ROS files write) loads.
+TEST_F(TempUrdfs, JointFrictionIsRefused) {
+  auto with_dynamics = [](const std::string& dynamics) {
+    return Robot(LinkXml("base") + LinkXml("arm") +
+                 "  <joint name=\"pin\" type=\"continuous\">\n    <parent link=\"base\"/>\n"
+                 "    <child link=\"arm\"/>\n    <axis xyz=\"0 1 0\"/>\n    " +
+                 dynamics + "\n  </joint>\n");
+  };
+  const std::string message =
+      LoadError(with_dynamics(R"(<dynamics damping="0.1" friction="0.5"/>)"));
+  EXPECT_THAT(message, HasSubstr("<joint name=\"pin\"> (line"));
+  EXPECT_THAT(message, HasSubstr("<dynamics>: friction 0.5 is not modelled"));
+  const RobotDescription robot = LoadRobotDescription(
+      Write("damped.urdf", with_dynamics(R"(<dynamics damping="0.1" friction="0.0"/>)")));
+  EXPECT_DOUBLE_EQ(robot.joint("pin").damping, 0.1);
+  EXPECT_THAT(LoadError(with_dynamics(R"(<dynamics damping="-1"/>)")),
+              HasSubstr("damping must be a finite number >= 0, found -1"));
 }
 
 TEST_F(TempUrdfs, InertiaNotPositiveDefinite) {

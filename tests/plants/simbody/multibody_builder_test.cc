@@ -122,6 +122,35 @@ RobotDescription MarloDescription() {
 // The generic path: point-in-plane loop closures, assembled by Simbody's
 // Assembler from the motor angles alone, give the parallelogram's hinge
 // angles (four-bar hinge = q_B - q_A, lower-leg hinge = q_A - q_B).
+// Both engines set a joint by one coordinate, so a multi-dof joint below the
+// root would be half set (a floating joint's first coordinate is the
+// quaternion's w): Simbody refuses it as the joint-space engine does, and a
+// locked one builds.
+TEST(MultibodyBuilderTest, RefusesAFloatingOrPlanarJointBelowTheRoot) {
+  for (const std::string type : {"floating", "planar"}) {
+    const std::string text = R"(<robot name="two">
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="free" type=")" +
+                             type +
+                             R"("><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+  </robot>)";
+    const RobotDescription robot = ParseRobotDescription(text, "two.urdf");
+    try {
+      MultibodyModel model(robot);
+      ADD_FAILURE() << type << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("robot 'two' (two.urdf): joint 'free' is " + type +
+                                           ", below the root link"),
+                std::string::npos)
+          << e.what();
+    }
+    MultibodyOptions locked;
+    locked.locked_joints = {"free"};
+    EXPECT_NO_THROW(MultibodyModel(robot, locked)) << type;
+  }
+}
+
 TEST(MultibodyBuilderTest, AssemblesMarloLoopsWithPointInPlane) {
   MultibodyOptions options;
   options.root = RootMobility::kFloating;

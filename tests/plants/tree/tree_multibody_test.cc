@@ -166,8 +166,9 @@ TEST(TreeMultibodyTest, RejectsWhatItCannotRepresent) {
   <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint>
   </robot>)";
   EXPECT_NE(message(ParseRobotDescription(floating_child, "two.urdf"), options)
-                .find("joint 'free' is floating or planar"),
-            std::string::npos);
+                .find("joint 'free' is floating, below the root link"),
+            std::string::npos)
+      << message(ParseRobotDescription(floating_child, "two.urdf"), options);
 }
 
 }  // namespace
