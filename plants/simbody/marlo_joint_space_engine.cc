@@ -51,7 +51,9 @@ MarloJointSpaceEngine::MarloJointSpaceEngine(const RobotDescription& robot,
     motor_q_[m] = mobile ? tree_.PositionIndex(joints[m]) : -1;
   }
   torso_ = Frame(kMarloTorsoLink);
-  torso_com_ = tree_.BodyCenterOfMass(torso_.body);
+  // The push point: the torso link's own centre of mass (on the planar
+  // plant the torso body also carries both hips).
+  torso_com_ = torso_.in_body * robot.link(kMarloTorsoLink).inertial.com;
   for (int leg = 0; leg < 2; ++leg) {
     const MarloLegNames& n = MarloLeg(kLegSides[leg]);
     const ContactSphere& sphere = robot.contact(n.foot_contact);

@@ -192,8 +192,10 @@ void MarloMultibody::Impl::Build() {
   SimTK::SimbodyMatterSubsystem& matter = model->matter;
 
   torso = model->links.at(kMarloTorsoLink).body;
-  torso_com_station =
-      matter.getMobilizedBody(torso).getBody().getDefaultRigidBodyMassProperties().getMassCenter();
+  // The push acts at the torso link's own centre of mass, not at its body's:
+  // on the planar plant the torso body also carries both hips.
+  const simbody_internal::LinkBody& torso_link = model->links.at(kMarloTorsoLink);
+  torso_com_station = torso_link.X_BL * ToVec3(robot.link(kMarloTorsoLink).inertial.com);
   for (int leg = 0; leg < 2; ++leg) {
     const MarloLegNames& n = MarloLeg(kLegSides[leg]);
     shin_link[leg] = n.shin_link;

@@ -134,7 +134,7 @@ class MarloMultibody {
   void SetPose(const MarloPose& pose, double time = 0);
 
   // Advances by `dt` (> 0, normally the period) with the motor torques
-  // (motor side, N m) and the push on the torso's centre of mass (world, N)
+  // (motor side, N m) and the push at the torso link's centre of mass (world, N)
   // held. Throws std::invalid_argument on a non-finite input, naming it.
   void Advance(double dt, const std::array<double, systems::kNumMotors>& motor_torque,
                const Eigen::Vector3d& push_force = Eigen::Vector3d::Zero());

@@ -11,8 +11,9 @@
 //
 // motor_torque: motor-side torques in the order of systems/messages/
 //   marlo_messages.h (saturated at each motor's limit, then geared).
-// external_force: a push on the torso's centre of mass, world frame; zero
-//   when unconnected.
+// external_force: a push at the torso link's own centre of mass (not the
+//   torso body's, which on the planar plant includes the hips), world frame;
+//   zero when unconnected.
 // sensors: what the robot would send (encoders, IMU, leg force estimate).
 // ground_truth: torso pose and twist, motor angles and rates, feet, contact
 //   forces, energy, loop closure error, centre of mass (abstract value).

@@ -82,7 +82,7 @@ class MarloJointSpaceEngine {
   std::array<int, systems::kNumMotors> motor_u_{};  // -1: welded (planar hips)
   std::array<int, systems::kNumMotors> motor_q_{};
   LinkFrame torso_;
-  Eigen::Vector3d torso_com_ = Eigen::Vector3d::Zero();  // in the torso body
+  Eigen::Vector3d torso_com_ = Eigen::Vector3d::Zero();  // the torso link's, in its body
   std::array<Foot, 2> feet_{};                           // [LegIndex]
   std::array<LinkFrame, 2> shin_{};                      // hip hinge = shin frame origin
   struct LoopFrames {

@@ -110,7 +110,7 @@ TEST(ScenarioRunnerEnginesTest, BothEnginesWalkTheSameScenario) {
   RunSummary summaries[2];
   for (const plants::PlantEngine engine :
        {plants::PlantEngine::kSimbody, plants::PlantEngine::kJointSpace}) {
-    Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_push_forward.yaml", kModels);
+    Scenario scenario = LoadScenario(kModels / "scenarios" / "planar_push_backward.yaml", kModels);
     scenario.plant_options.engine = engine;
     RunOptions options;
     options.out_dir =

@@ -205,6 +205,35 @@ INSTANTIATE_TEST_SUITE_P(BothEngines, MarloEnginesTest,
                            return info.param == PlantEngine::kSimbody ? "Simbody" : "JointSpace";
                          });
 
+// The push acts at the torso link's own centre of mass on both plants: in
+// flight, from a symmetric pose, a forward push turns the planar and the 3D
+// robot alike (the planar torso body also carries the hips, whose merged
+// centre of mass is 0.2 m lower; pushing there turned the planar robot
+// less). Measured: pitch rates 0.96568 (3D) and 0.96647 rad/s (planar)
+// after 0.2 s of 100 N, 0.08 % apart (the centres of mass' velocities
+// 1.1e-5 m/s apart); the old point's arm on the planar plant was 0.215 m
+// shorter.
+TEST_P(MarloEnginesTest, APushTurnsThePlanarAnd3DRobotsAlike) {
+  std::array<MarloGroundTruth, 2> after;
+  for (const bool planar : {false, true}) {
+    MarloPlantOptions o = Options(planar, GetParam());
+    o.contact_enabled = false;
+    o.joint_limits = false;
+    MarloMultibody robot(Marlo(), Terrain::Flat(), o);
+    robot.SetPose(robot.StandingPose(0.8));
+    for (int i = 0; i < 200; ++i) robot.Advance(1e-3, Torques{}, Eigen::Vector3d(100, 0, 0));
+    after[planar] = robot.GroundTruth();
+  }
+  const double pitch_rate_3d = after[0].pose.torso_angular_velocity.y();
+  const double pitch_rate_planar = after[1].pose.torso_angular_velocity.y();
+  RecordProperty("pitch_rate_3d", std::to_string(pitch_rate_3d));
+  RecordProperty("pitch_rate_planar", std::to_string(pitch_rate_planar));
+  EXPECT_GT(std::abs(pitch_rate_3d), 0.5);
+  EXPECT_NEAR(pitch_rate_planar, pitch_rate_3d, 5e-3 * std::abs(pitch_rate_3d))
+      << "3D " << pitch_rate_3d << " rad/s, planar " << pitch_rate_planar << " rad/s";
+  EXPECT_LT((after[1].center_of_mass_velocity - after[0].center_of_mass_velocity).norm(), 1e-4);
+}
+
 TEST_P(MarloEnginesTest, SpinFrictionOpposesTheFeetsTurn) {
   for (const bool spin : {true, false}) {
     MarloPlantOptions o = Options(false, GetParam());
