@@ -243,6 +243,29 @@ TreeElements CheckTree(const ErrorContext& context, const XMLElement& robot) {
                             "): the links must form one tree connected by joints");
   }
   tree.root = roots.front();
+  // Every link reachable from the root. Checked here, before urdfdom sees the
+  // file: a cycle of joints apart from the root makes urdfdom's links own
+  // each other (shared pointers in a ring), which it never frees.
+  std::set<std::string> reached{tree.root};
+  for (std::vector<std::string> frontier{tree.root}; !frontier.empty();) {
+    const std::string link = frontier.back();
+    frontier.pop_back();
+    for (const XMLElement* joint : tree.joints) {
+      const std::string name = joint->Attribute("name");
+      if (tree.parent_of_joint.at(name) == link &&
+          reached.insert(tree.child_of_joint.at(name)).second)
+        frontier.push_back(tree.child_of_joint.at(name));
+    }
+  }
+  if (reached.size() != tree.links.size()) {
+    std::string list;
+    for (const XMLElement* e : tree.links) {
+      const std::string name = e->Attribute("name");
+      if (!reached.count(name)) list += (list.empty() ? "'" : ", '") + name + "'";
+    }
+    context.Fail(robot, "links " + list + " are not connected to the root link '" + tree.root +
+                            "' (their joints form a cycle)");
+  }
   return tree;
 }
 
@@ -689,9 +712,7 @@ RobotDescription Parse(const std::string& text, const std::string& source,
   };
 
   // Depth-first in file order: parents before children.
-  std::set<std::string> visited;
   std::function<void(const std::string&)> visit = [&](const std::string& link_name) {
-    visited.insert(link_name);
     for (const XMLElement* joint_element : tree.joints) {
       const std::string joint_name = joint_element->Attribute("name");
       if (tree.parent_of_joint.at(joint_name) != link_name) continue;
@@ -703,16 +724,7 @@ RobotDescription Parse(const std::string& text, const std::string& source,
     }
   };
   add_link(tree.root);
-  visit(tree.root);
-  if (visited.size() != tree.links.size()) {
-    std::string list;
-    for (const XMLElement* e : tree.links) {
-      const std::string name = e->Attribute("name");
-      if (!visited.count(name)) list += (list.empty() ? "'" : ", '") + name + "'";
-    }
-    context.Fail(*robot, "links " + list + " are not connected to the root link '" + tree.root +
-                             "' (their joints form a cycle)");
-  }
+  visit(tree.root);  // reaches every link (CheckTree)
 
   for (const XMLElement* e = robot->FirstChildElement("loop"); e;
        e = e->NextSiblingElement("loop")) {
