@@ -29,9 +29,12 @@ marlo_add_library(marlo_systems
     primitives/zero_order_hold.cc
   PUBLIC_DEPS Eigen3::Eigen Threads::Threads)
 
-# Blocks of the walking controller, added as they are written.
+# Blocks of the walking controller, added as they are written. The
+# estimators, policy and controllers link gait/ and learning/ (defined
+# later): with MARLO_ONLY they are built only when named.
 foreach(sub estimators policy controllers hardware)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
+  marlo_selected("systems/${sub}" selected)
+  if(selected AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()
 endforeach()
