@@ -257,6 +257,22 @@ TEST(OffscreenRendererTest, RejectsNonFinitePosesAndUnsupportedMeshes) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("msaa_samples is 3")));
 }
 
+// A mesh the loader did not find is drawn as a placeholder cube, and said.
+TEST(OffscreenRendererTest, DrawsAMissingMeshAsAPlaceholderAndSaysSo) {
+  plants::RobotDescription robot = TestRobot();
+  plants::VisualShape mesh;
+  mesh.kind = plants::VisualShape::Kind::kMesh;
+  mesh.mesh_file = "package://absent_description/meshes/pole.dae";
+  mesh.mesh_missing = true;
+  robot.links[1].visuals.push_back(mesh);
+  OffscreenRenderer renderer(robot, nullptr, SmallOptions());
+  ASSERT_EQ(renderer.warnings().size(), 1u);
+  EXPECT_THAT(renderer.warnings()[0],
+              HasSubstr("link 'pole' visual 1: mesh \"package://absent_description/meshes/"
+                        "pole.dae\" was not found; drawn as a placeholder cube"));
+  EXPECT_TRUE(OffscreenRenderer(TestRobot(), nullptr, SmallOptions()).warnings().empty());
+}
+
 TEST(OffscreenRendererTest, DrawsStlMeshVisuals) {
   const auto folder = testing::FreshTestFolder();
   // A tetrahedron-like fan of two triangles facing the side camera.
