@@ -72,6 +72,7 @@ LogVideoResult RenderLogVideo(const plants::RobotDescription& robot, const plant
                                                   : options.output.parent_path());
 
   LogVideoResult result;
+  result.warnings = renderer.warnings();
   for (std::size_t k = 0; k < times.size(); ++k) {
     if (options.interrupt != nullptr && options.interrupt->load()) {
       // The writer's destructor stops ffmpeg and removes its temporary file.

@@ -31,6 +31,8 @@
 #include "gait/gait_library.h"
 #include "gait/gait_spec.h"
 #include "gait/gait_verifier.h"
+#include "plants/model/marlo_kinematics.h"
+#include "plants/model/models_folder.h"
 #include "plants/model/urdf_loader.h"
 #include "plants/rigid/planar_rigid_model.h"
 
@@ -89,7 +91,7 @@ class ProgressBar {
   int last_bucket_ = -1;
 };
 
-fs::path DefaultModel() { return fs::path(MARLO_SOURCE_DIR) / "models/marlo/marlo.urdf"; }
+fs::path DefaultModel() { return plants::ShippedModelsFolder() / plants::kMarloUrdfInModels; }
 
 std::pair<int, int> ParseShard(const std::string& text) {
   const std::size_t slash = text.find('/');

@@ -9,9 +9,8 @@ marlo_add_library(marlo_sim_control
   SOURCES
     scenario_yaml.cc
     controller_scenario.cc
-  PUBLIC_DEPS marlo_diagrams_control yaml-cpp)
-# Relative paths in scenarios fall back to the repository's models/ folder.
-target_compile_definitions(marlo_sim_control PRIVATE MARLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  PUBLIC_DEPS marlo_diagrams_control yaml-cpp
+  PRIVATE_DEPS marlo_plants_model)
 marlo_add_library(marlo_sim_core
   SOURCES
     scenario.cc

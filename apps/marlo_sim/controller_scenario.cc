@@ -1,13 +1,11 @@
 #include "apps/marlo_sim/controller_scenario.h"
 
+#include "plants/model/models_folder.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-
-#ifndef MARLO_SOURCE_DIR
-#define MARLO_SOURCE_DIR "."
-#endif
 
 namespace marlo::sim {
 namespace {
@@ -87,12 +85,7 @@ void ReadControllerGains(const ScenarioReader& reader, const YAML::Node& map,
 
 }  // namespace
 
-fs::path DefaultModelsDir() {
-  if (const char* dir = std::getenv("MARLO_MODELS_DIR"); dir != nullptr && *dir != '\0') {
-    return dir;
-  }
-  return fs::path(MARLO_SOURCE_DIR) / "models";
-}
+fs::path DefaultModelsDir() { return plants::ShippedModelsFolder(); }
 
 const std::set<std::string>& ScenarioKeys() {
   static const std::set<std::string> keys = {"description",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "plants/model/models_folder.h"
 #include "plants/terrain/terrain_yaml.h"
 
 namespace marlo::sim {
