@@ -16,6 +16,7 @@ marlo_require(tinyxml2 libtinyxml2-dev)
 marlo_require(yaml-cpp libyaml-cpp-dev)
 marlo_require(nlohmann_json nlohmann-json3-dev)
 marlo_require(CLI11 libcli11-dev)
+marlo_require(Ceres libceres-dev)
 marlo_require(Threads libc6-dev)
 
 find_package(PkgConfig QUIET)

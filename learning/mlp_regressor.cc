@@ -1,13 +1,14 @@
 #include "learning/mlp_regressor.h"
 
-#include <unsupported/Eigen/LevenbergMarquardt>
-
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 #include <stdexcept>
+
+#include "learning/mlp_least_squares.h"
+#include "learning/parallel_for.h"
 
 namespace marlo::learning {
 namespace {
@@ -17,44 +18,6 @@ namespace {
 double Uniform(std::mt19937& rng) {
   return 2.0 * (static_cast<double>(rng()) / 4294967296.0) - 1.0;
 }
-
-// Residuals r = net(x) - y over the training samples, for Eigen's LM, and
-// with weight decay lambda the rows sqrt(lambda) p below them, so LM
-// minimizes |r|^2 + lambda |p|^2.
-struct TrainingProblem : Eigen::DenseFunctor<double> {
-  TrainingProblem(const MlpRegressor& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y,
-                  int num_parameters, double weight_decay)
-      : DenseFunctor(num_parameters,
-                     static_cast<int>(y.size()) + (weight_decay > 0 ? num_parameters : 0)),
-        net(net),
-        x(x),
-        y(y),
-        decay_root(std::sqrt(weight_decay)) {}
-  int operator()(const InputType& p, ValueType& residual) const {
-    const Eigen::MatrixXd out = net.Forward(p, x);  // outputs x samples
-    residual.resize(values());
-    residual.head(y.size()) = Eigen::Map<const Eigen::VectorXd>(out.data(), out.size()) -
-                              Eigen::Map<const Eigen::VectorXd>(y.data(), y.size());
-    if (decay_root > 0) residual.tail(p.size()) = decay_root * p;
-    return 0;
-  }
-  int df(const InputType& p, JacobianType& jacobian) const {
-    if (decay_root == 0) {
-      net.Forward(p, x, &jacobian);
-      return 0;
-    }
-    Eigen::MatrixXd data_jacobian;
-    net.Forward(p, x, &data_jacobian);
-    jacobian.setZero(values(), p.size());
-    jacobian.topRows(y.size()) = data_jacobian;
-    jacobian.bottomRows(p.size()).diagonal().setConstant(decay_root);
-    return 0;
-  }
-  const MlpRegressor& net;
-  const Eigen::MatrixXd& x;  // inputs x samples
-  const Eigen::MatrixXd& y;  // outputs x samples
-  double decay_root;
-};
 
 double MeanSquared(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.size() ? (a - b).squaredNorm() / static_cast<double>(a.size()) : 0.0;
@@ -143,59 +106,76 @@ Eigen::MatrixXd MlpRegressor::Forward(const Eigen::VectorXd& p, const Eigen::Mat
 
 void MlpRegressor::Fit(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs) {
   CheckTrainingData(features, outputs);
+  const bool cross_validate = options_.weight_decays.size() > 1;
+  if (cross_validate && features.rows() < options_.folds) {
+    throw std::invalid_argument("mlp_tanh: " + std::to_string(features.rows()) +
+                                " training samples are too few for " +
+                                std::to_string(options_.folds) + "-fold cross-validation");
+  }
+  const int cv_restarts = cross_validate ? static_cast<int>(options_.weight_decays.size()) *
+                                               options_.folds * options_.restarts
+                                         : 0;
+  FitProgressCounter progress(options_.progress, cv_restarts + options_.restarts);
   double lambda = options_.weight_decays.front(), cv_mse = 0;
-  if (options_.weight_decays.size() > 1) {
-    if (features.rows() < options_.folds) {
-      throw std::invalid_argument("mlp_tanh: " + std::to_string(features.rows()) +
-                                  " training samples are too few for " +
-                                  std::to_string(options_.folds) + "-fold cross-validation");
-    }
+  if (cross_validate) {
+    const std::vector<double> errors = CrossValidationErrors(features, outputs, progress);
     cv_mse = std::numeric_limits<double>::infinity();
-    for (double candidate : options_.weight_decays) {
-      const double error = CrossValidationError(features, outputs, candidate);
-      if (error < cv_mse) {
-        cv_mse = error;
-        lambda = candidate;
+    for (std::size_t d = 0; d < errors.size(); ++d) {
+      if (errors[d] < cv_mse) {  // the first of equal errors: the order of the grid
+        cv_mse = errors[d];
+        lambda = options_.weight_decays[d];
       }
     }
   }
-  FitWith(features, outputs, lambda);
+  FitWith(features, outputs, lambda, options_.jobs, progress);
   report_.weight_decay = lambda;
   report_.cv_mse = cv_mse;
 }
 
 // Mean squared error over the held-out folds, in the output scaling of the
-// whole training data (so every output counts alike).
-double MlpRegressor::CrossValidationError(const Eigen::MatrixXd& features,
-                                          const Eigen::MatrixXd& outputs,
-                                          double weight_decay) const {
+// whole training data (so every output counts alike). Every (decay, fold)
+// pair is one task; its restarts run one after another in it.
+std::vector<double> MlpRegressor::CrossValidationErrors(const Eigen::MatrixXd& features,
+                                                        const Eigen::MatrixXd& outputs,
+                                                        FitProgressCounter& progress) const {
   const Eigen::Index n = features.rows();
   std::mt19937 rng(options_.seed);
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
   const Eigen::VectorXd scale = ColumnScaling::MinMax(outputs).scale;
-  MlpOptions fold_options = options_;
-  fold_options.weight_decays = {weight_decay};
-  double sum = 0;
-  for (int k = 0; k < options_.folds; ++k) {
+  const int folds = options_.folds;
+  const auto decays = static_cast<int>(options_.weight_decays.size());
+  std::vector<double> fold_sums(static_cast<std::size_t>(decays * folds), 0.0);
+  ParallelFor(decays * folds, options_.jobs, [&](int task) {
+    const int d = task / folds, k = task % folds;
     std::vector<Eigen::Index> train, held;
     for (std::size_t i = 0; i < order.size(); ++i) {
-      (static_cast<int>(i) % options_.folds == k ? held : train).push_back(order[i]);
+      (static_cast<int>(i) % folds == k ? held : train).push_back(order[i]);
     }
+    MlpOptions fold_options = options_;
+    fold_options.weight_decays = {options_.weight_decays[static_cast<std::size_t>(d)]};
     MlpRegressor net(feature_names(), output_names(), fold_options);
-    net.FitWith(features(train, Eigen::all), outputs(train, Eigen::all), weight_decay);
+    net.FitWith(features(train, Eigen::all), outputs(train, Eigen::all),
+                fold_options.weight_decays.front(), 1, progress);
     Eigen::VectorXd prediction(outputs.cols());
+    double sum = 0;
     for (Eigen::Index r : held) {
       net.Predict(features.row(r).transpose(), prediction);
       sum += (prediction - outputs.row(r).transpose()).cwiseProduct(scale).squaredNorm();
     }
+    fold_sums[static_cast<std::size_t>(task)] = sum;
+  });
+  std::vector<double> errors(static_cast<std::size_t>(decays), 0.0);
+  for (int d = 0; d < decays; ++d) {
+    for (int k = 0; k < folds; ++k) errors[d] += fold_sums[static_cast<std::size_t>(d * folds + k)];
+    errors[d] /= static_cast<double>(outputs.size());
   }
-  return sum / static_cast<double>(outputs.size());
+  return errors;
 }
 
 void MlpRegressor::FitWith(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs,
-                           double weight_decay) {
+                           double weight_decay, int jobs, FitProgressCounter& progress) {
   const Eigen::Index n = features.rows();
   input_scaling_ = ColumnScaling::MinMax(features);
   output_scaling_ = ColumnScaling::MinMax(outputs);
@@ -215,51 +195,43 @@ void MlpRegressor::FitWith(const Eigen::MatrixXd& features, const Eigen::MatrixX
   const Eigen::MatrixXd x_train = x(Eigen::all, train), y_train = y(Eigen::all, train);
   const Eigen::MatrixXd x_val = x(Eigen::all, val), y_val = y(Eigen::all, val);
 
+  // Every restart's start is drawn here, in order, so the fit does not depend
+  // on which thread runs which restart. Weights uniform in +-1/sqrt(fan-in),
+  // biases likewise.
   const auto sizes = layer_sizes();
-  double best_score = std::numeric_limits<double>::infinity();
-  for (int restart = 0; restart < options_.restarts; ++restart) {
-    // Weights uniform in +-1/sqrt(fan-in), biases likewise.
-    Eigen::VectorXd p(num_parameters());
+  std::vector<Eigen::VectorXd> starts(static_cast<std::size_t>(options_.restarts));
+  for (Eigen::VectorXd& p : starts) {
+    p.resize(num_parameters());
     int at = 0;
     for (std::size_t l = 1; l < sizes.size(); ++l) {
       const double bound = 1.0 / std::sqrt(static_cast<double>(sizes[l - 1]));
       for (int k = 0; k < sizes[l] * (sizes[l - 1] + 1); ++k) p[at++] = bound * Uniform(rng);
     }
-    TrainingProblem problem(*this, x_train, y_train, num_parameters(), weight_decay);
-    Eigen::LevenbergMarquardt<TrainingProblem> lm(problem);
-    lm.setMaxfev(100 * options_.max_iterations);
-    lm.setFtol(1e-14);
-    lm.setXtol(1e-14);
-    Eigen::VectorXd best_p = p;
-    double best_val =
-        n_val ? MeanSquared(Forward(p, x_val), y_val) : MeanSquared(Forward(p, x_train), y_train);
-    int failures = 0, iterations = 0, best_iteration = 0;
-    auto status = lm.minimizeInit(p);
-    while (status != Eigen::LevenbergMarquardtSpace::ImproperInputParameters &&
-           iterations < options_.max_iterations) {
-      status = lm.minimizeOneStep(p);
-      ++iterations;
-      const double score =
-          n_val ? MeanSquared(Forward(p, x_val), y_val) : MeanSquared(Forward(p, x_train), y_train);
-      if (score < best_val) {
-        best_val = score;
-        best_p = p;
-        best_iteration = iterations;
-        failures = 0;
-      } else if (++failures >= options_.max_validation_failures) {
-        break;
-      }
-      if (status != Eigen::LevenbergMarquardtSpace::Running) break;
-    }
-    if (best_val < best_score) {
-      best_score = best_val;
-      parameters_ = best_p;
-      report_.validation_mse = n_val ? best_val : 0.0;
-      report_.training_mse = MeanSquared(Forward(best_p, x_train), y_train);
-      report_.iterations = best_iteration;
-      report_.restart = restart;
-    }
   }
+  const auto score = [&](const Eigen::VectorXd& p) {
+    return n_val ? MeanSquared(Forward(p, x_val), y_val)
+                 : MeanSquared(Forward(p, x_train), y_train);
+  };
+  MlpLevenbergMarquardtOptions lm;
+  lm.max_iterations = options_.max_iterations;
+  lm.max_validation_failures = options_.max_validation_failures;
+  std::vector<MlpLevenbergMarquardtResult> runs(starts.size());
+  ParallelFor(options_.restarts, jobs, [&](int restart) {
+    MlpLeastSquares problem(sizes, x_train, y_train, weight_decay);
+    runs[static_cast<std::size_t>(restart)] =
+        problem.Minimize(starts[static_cast<std::size_t>(restart)], lm, score);
+    progress.Finished();
+  });
+  // The lowest score wins; of equal ones the first restart.
+  std::size_t best = 0;
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    if (runs[r].score < runs[best].score) best = r;
+  }
+  parameters_ = runs[best].parameters;
+  report_.validation_mse = n_val ? runs[best].score : 0.0;
+  report_.training_mse = MeanSquared(Forward(parameters_, x_train), y_train);
+  report_.iterations = runs[best].iterations;
+  report_.restart = static_cast<int>(best);
   feature_min_ = features.colwise().minCoeff().transpose();
   feature_max_ = features.colwise().maxCoeff().transpose();
 }

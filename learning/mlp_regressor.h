@@ -2,19 +2,21 @@
 // A multilayer perceptron: tanh hidden layers, a linear output layer, inputs
 // and outputs mapped to [-1, 1] (MATLAB's mapminmax), trained by
 // Levenberg-Marquardt on the sum of squared errors as MATLAB's trainlm does,
-// through Eigen's unsupported LevenbergMarquardt module with an analytic
-// Jacobian (back-propagation of every output). A seeded part of the training
+// through Ceres Solver with an analytic Jacobian (learning/mlp_least_squares.h).
+// A seeded part of the training
 // data is held out for early stopping: training stops after
 // `max_validation_failures` steps without a better validation error and
 // keeps the best weights seen. Several seeded restarts, the best validation
 // error wins. An optional L2 weight decay, chosen from a grid by k-fold
 // cross-validation on the training data. All randomness comes from `seed`:
-// a fit is reproducible.
+// a fit is reproducible, and the same for any number of `jobs` (restarts and
+// folds run in parallel, each on its own seeded start).
 
 #include <cstdint>
 #include <vector>
 
 #include "learning/column_scaling.h"
+#include "learning/fit_progress.h"
 #include "learning/regressor.h"
 
 namespace marlo::learning {
@@ -32,6 +34,10 @@ struct MlpOptions {
   // `folds`-fold cross-validation on the training data is used.
   std::vector<double> weight_decays = {0.0};
   int folds = 5;
+  // How the fit runs, not what it computes: threads (0: one per hardware
+  // thread) and a progress report per finished restart.
+  int jobs = 0;
+  FitProgressCallback progress = {};
 };
 
 class MlpRegressor final : public Regressor {
@@ -65,10 +71,12 @@ class MlpRegressor final : public Regressor {
   const Eigen::VectorXd& parameters() const { return parameters_; }
 
  private:
-  void FitWith(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs,
-               double weight_decay);
-  double CrossValidationError(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs,
-                              double weight_decay) const;
+  void FitWith(const Eigen::MatrixXd& features, const Eigen::MatrixXd& outputs, double weight_decay,
+               int jobs, FitProgressCounter& progress);
+  // Mean squared error of each weight decay's cross-validation.
+  std::vector<double> CrossValidationErrors(const Eigen::MatrixXd& features,
+                                            const Eigen::MatrixXd& outputs,
+                                            FitProgressCounter& progress) const;
   nlohmann::json ModelToJson() const override;
   void ModelFromJson(const nlohmann::json& model, const std::string& source) override;
 

@@ -10,6 +10,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "learning/parallel_for.h"
+
 namespace marlo::learning {
 namespace {
 
@@ -118,41 +120,58 @@ void SvrRegressor::Fit(const Eigen::MatrixXd& features, const Eigen::MatrixXd& o
     fold[static_cast<std::size_t>(order[i])] = static_cast<int>(i) % options_.folds;
   }
 
-  models_.assign(static_cast<std::size_t>(num_outputs()), {});
-  for (int j = 0; j < num_outputs(); ++j) {
+  // Every (output, grid point) pair is one task of `folds` LIBSVM trainings,
+  // then every output's final model one more: each writes only its own slot,
+  // so the fit is the same for any number of jobs.
+  struct GridPoint {
+    double c, gamma, epsilon;
+  };
+  std::vector<GridPoint> grid;
+  for (double c : options_.c_values) {
+    for (double gamma : options_.gamma_values) {
+      for (double epsilon : options_.epsilon_values) grid.push_back({c, gamma, epsilon});
+    }
+  }
+  const int outputs_count = num_outputs(), points = static_cast<int>(grid.size());
+  FitProgressCounter progress(options_.progress, outputs_count * (points * options_.folds + 1));
+  std::vector<double> cv_mse(static_cast<std::size_t>(outputs_count * points));
+  ParallelFor(outputs_count * points, options_.jobs, [&](int task) {
+    const int j = task / points;
+    const GridPoint& g = grid[static_cast<std::size_t>(task % points)];
+    const svm_parameter p = Parameters(g.c, g.gamma, g.epsilon, options_.solver_tolerance);
+    double squared_error = 0;
+    for (int k = 0; k < options_.folds; ++k) {
+      std::vector<Eigen::Index> train, held;
+      for (Eigen::Index r = 0; r < n; ++r) {
+        (fold[static_cast<std::size_t>(r)] == k ? held : train).push_back(r);
+      }
+      SvmProblem problem(x(train, Eigen::all), y(train, j));
+      const ModelPtr model = Train(problem, p);
+      std::vector<svm_node> query(static_cast<std::size_t>(x.cols()) + 1);
+      query.back().index = -1;
+      for (Eigen::Index r : held) {
+        for (Eigen::Index d = 0; d < x.cols(); ++d) {
+          query[static_cast<std::size_t>(d)] = {static_cast<int>(d) + 1, x(r, d)};
+        }
+        const double e = svm_predict(model.get(), query.data()) - y(r, j);
+        squared_error += e * e;
+      }
+      progress.Finished();
+    }
+    cv_mse[static_cast<std::size_t>(task)] = squared_error / static_cast<double>(n);
+  });
+
+  models_.assign(static_cast<std::size_t>(outputs_count), {});
+  ParallelFor(outputs_count, options_.jobs, [&](int j) {
     OutputModel& best = models_[static_cast<std::size_t>(j)];
     best.cv_mse = std::numeric_limits<double>::infinity();
-    for (double c : options_.c_values) {
-      for (double gamma : options_.gamma_values) {
-        for (double epsilon : options_.epsilon_values) {
-          const svm_parameter p = Parameters(c, gamma, epsilon, options_.solver_tolerance);
-          double squared_error = 0;
-          for (int k = 0; k < options_.folds; ++k) {
-            std::vector<Eigen::Index> train, held;
-            for (Eigen::Index r = 0; r < n; ++r) {
-              (fold[static_cast<std::size_t>(r)] == k ? held : train).push_back(r);
-            }
-            SvmProblem problem(x(train, Eigen::all), y(train, j));
-            const ModelPtr model = Train(problem, p);
-            for (Eigen::Index r : held) {
-              Eigen::VectorXd row = x.row(r).transpose();
-              std::vector<svm_node> query(static_cast<std::size_t>(row.size()) + 1);
-              for (Eigen::Index d = 0; d < row.size(); ++d) {
-                query[static_cast<std::size_t>(d)] = {static_cast<int>(d) + 1, row[d]};
-              }
-              query.back().index = -1;
-              const double e = svm_predict(model.get(), query.data()) - y(r, j);
-              squared_error += e * e;
-            }
-          }
-          const double mse = squared_error / static_cast<double>(n);
-          if (mse < best.cv_mse) {
-            best.cv_mse = mse;
-            best.c = c;
-            best.gamma = gamma;
-            best.epsilon = epsilon;
-          }
-        }
+    for (int g = 0; g < points; ++g) {  // the first of equal errors, in grid order
+      const double mse = cv_mse[static_cast<std::size_t>(j * points + g)];
+      if (mse < best.cv_mse) {
+        best.cv_mse = mse;
+        best.c = grid[static_cast<std::size_t>(g)].c;
+        best.gamma = grid[static_cast<std::size_t>(g)].gamma;
+        best.epsilon = grid[static_cast<std::size_t>(g)].epsilon;
       }
     }
     // The final model on all training data, copied out of LIBSVM's struct.
@@ -168,7 +187,8 @@ void SvrRegressor::Fit(const Eigen::MatrixXd& features, const Eigen::MatrixXd& o
       }
     }
     best.rho = model->rho[0];
-  }
+    progress.Finished();
+  });
   feature_min_ = features.colwise().minCoeff().transpose();
   feature_max_ = features.colwise().maxCoeff().transpose();
 }

@@ -3,7 +3,8 @@
 // LIBSVM (epsilon-SVR) as in the paper: one model per output. Features are
 // standardized and so is each output, so one hyperparameter grid fits all;
 // C, gamma and epsilon are chosen per output by k-fold cross-validation on
-// the training data alone (folds from a fixed seed: reproducible).
+// the training data alone (folds from a fixed seed: reproducible, and the
+// same for any number of `jobs`: outputs and grid points run in parallel).
 //
 // A trained model is the support vectors, their coefficients and the bias of
 // each output; prediction evaluates
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "learning/column_scaling.h"
+#include "learning/fit_progress.h"
 #include "learning/regressor.h"
 
 namespace marlo::learning {
@@ -26,6 +28,10 @@ struct SvrOptions {
   int folds = 5;
   std::uint32_t seed = 1;
   double solver_tolerance = 1e-4;  // LIBSVM's eps (stopping criterion)
+  // How the fit runs, not what it computes: threads (0: one per hardware
+  // thread) and a progress report per LIBSVM training.
+  int jobs = 0;
+  FitProgressCallback progress = {};
 };
 
 class SvrRegressor final : public Regressor {

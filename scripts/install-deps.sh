@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config clang-format
   libsimbody-dev libeigen3-dev libnlopt-cxx-dev liburdfdom-dev libtinyxml2-dev
   libosmesa6-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsvm-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsvm-dev libceres-dev
   zlib1g-dev ffmpeg graphviz gnuplot-nox
 )
 

@@ -1,7 +1,7 @@
 // marlo-learn: fit gait policies from gait libraries, test them against a
 // testing library, and run the paper's evaluation (docs/results.md).
 //
-//   marlo-learn train SPEC.yaml --out POLICY.json
+//   marlo-learn train SPEC.yaml --out POLICY.json [--jobs J]
 //   marlo-learn test POLICY.json [--data TEST.jsonl [--data TEST2.jsonl]] [--out PREFIX]
 //     (without --data: the testing libraries the policy's spec names)
 //   marlo-learn report [--policies DIR] [--out docs/results.md]
@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <exception>
 
+#include "apps/common/progress_bar.h"
 #include "apps/marlo_learn/policy_test_report.h"
 #include "apps/marlo_learn/results_report.h"
+#include "learning/parallel_for.h"
 #include "learning/policy_file.h"
 #include "learning/policy_spec.h"
 #include "learning/regression_metrics.h"
@@ -21,9 +23,20 @@ namespace {
 namespace fs = std::filesystem;
 using namespace marlo;
 
-int Train(const fs::path& spec_file, const fs::path& out) {
-  const learning::PolicySpec spec = learning::LoadPolicySpec(spec_file);
+int Train(const fs::path& spec_file, const fs::path& out, int jobs) {
+  learning::PolicySpec spec = learning::LoadPolicySpec(spec_file);
+  learning::ResolveJobs(jobs);  // refuses a negative count before the fit
+  // On a terminal a bar with an ETA; in a log one line when the fit starts
+  // and one when it ends.
+  apps::ProgressBar bar;
+  const learning::FitProgressCallback progress = [&](const learning::FitProgress& p) {
+    if (p.done == 0) bar.Stage("fit " + spec.name, p.total);
+    bar.Update(p.done);
+  };
+  spec.mlp.jobs = spec.svr.jobs = jobs;
+  spec.mlp.progress = spec.svr.progress = progress;
   const learning::PolicyFile policy = learning::TrainPolicy(spec);
+  bar.Finish();
   learning::WritePolicyFile(out, policy);
   std::printf("%s: %s policy '%s' on %ld training records (features:", out.c_str(),
               policy.regressor->kind().c_str(), policy.name.c_str(),
@@ -64,6 +77,10 @@ int main(int argc, char** argv) {
   CLI::App* train = app.add_subcommand("train", "fit a policy from a training spec");
   train->add_option("spec", spec, "training spec (YAML)")->required()->check(CLI::ExistingFile);
   train->add_option("--out", out, "policy file to write (.json)")->required();
+  int jobs = 0;
+  train->add_option("--jobs", jobs,
+                    "threads for the fit's restarts, folds and grid points (0: one per hardware "
+                    "thread); the fit is the same for any number");
   CLI::App* test = app.add_subcommand("test", "R^2 and RMSE of a policy on a testing library");
   test->add_option("policy", policy, "policy file")->required()->check(CLI::ExistingFile);
   test->add_option("--data", data,
@@ -77,7 +94,7 @@ int main(int argc, char** argv) {
   report->add_flag("--quick", quick, "shorter simulations (a smoke test of the pipeline)");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*train) return Train(spec, out);
+    if (*train) return Train(spec, out, jobs);
     if (*test) return Test(policy, data, test_out);
     if (*report) {
       apps::ResultsReportOptions options;

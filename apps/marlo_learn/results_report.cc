@@ -8,9 +8,11 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "apps/common/gnuplot_figure.h"
+#include "apps/common/progress_bar.h"
 #include "apps/marlo_learn/policy_test_report.h"
 #include "apps/marlo_sim/scenario.h"
 #include "apps/marlo_sim/scenario_runner.h"
@@ -58,8 +60,25 @@ int Column(const std::vector<std::string>& columns, const std::string& name) {
   return static_cast<int>(it - columns.begin());
 }
 
+// The report's progress: one stage per section, its runs counted up front.
+struct Section {
+  ProgressBar bar;
+  int done = 0;
+  void Start(const std::string& name, int total) {
+    std::printf("%s\n", name.c_str());
+    std::fflush(stdout);
+    done = 0;
+    bar.Stage("report: " + name, total);
+  }
+  void Ran(const std::string& line) {
+    bar.Print(line);
+    bar.Update(++done);
+  }
+  void Skipped(int runs) { bar.Update(done += runs); }
+};
+
 Run Simulate(const std::string& label, const std::string& yaml, const fs::path& models,
-             const fs::path& out_dir) {
+             const fs::path& out_dir, Section& section) {
   const sim::Scenario scenario = sim::ParseScenario(yaml, label, models, models);
   sim::RunOptions options;
   options.out_dir = out_dir;
@@ -73,8 +92,9 @@ Run Simulate(const std::string& label, const std::string& yaml, const fs::path& 
     const auto& v = log.values[i];
     run.trace.push_back({log.times[i], v[v_cmd], v[v_meas], v[v_hip], v[x]});
   }
-  std::printf("  %-28s %s\n", label.c_str(), sim::SummaryToLine(run.result.summary).c_str());
-  std::fflush(stdout);
+  char line[64];
+  std::snprintf(line, sizeof line, "  %-28s ", label.c_str());
+  section.Ran(line + sim::SummaryToLine(run.result.summary));
   return run;
 }
 
@@ -259,7 +279,10 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   if (options.quick) md << "**Quick run: shortened simulations, not the reported figures.**\n\n";
 
   // 1. Fitting quality on the testing set.
-  std::printf("testing %zu policies on %s\n", policy_files.size(), test_library.c_str());
+  Section section;
+  section.Start(
+      "testing " + std::to_string(policy_files.size()) + " policies on " + test_library.string(),
+      static_cast<int>(policy_files.size()));
   md << "## 1. Fit on the testing set (the paper's Section VII-A, Fig. 6)\n\n"
      << "Held out: testing gaits whose features are not a training gait's (the training grid "
         "is a subset of the testing grid). R^2 and RMSE per alpha element over those, in "
@@ -305,7 +328,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
        << e.data.features.rows() << " (" << e.held_out_count << ") | " << Fixed(e.metrics.min_r2, 4)
        << " | " << Fixed(e.metrics.max_rmse, 3) << " | " << Fixed(e.max_qd_rmse_deg, 3) << " | "
        << Fixed(us, 2) << " | " << Fixed(r.policy.fit_seconds, 2) << " |\n";
-    std::printf("  %s\n", r.summary_json.c_str());
+    section.Ran("  " + r.summary_json);
     std::vector<std::pair<double, std::string>> gaits;
     for (Eigen::Index i = 0; i < e.data.features.rows(); ++i) {
       if (e.held_out[static_cast<std::size_t>(i)]) {
@@ -341,7 +364,11 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   // 2. Speed tracking.
   const double segment = options.quick ? 3.0 : 6.0;
   const std::vector<double> profile = {0.0, 0.4, 0.8, 0.4, 0.0};
-  std::printf("speed tracking\n");
+  const auto present = [&](const std::vector<std::string>& names) {
+    return static_cast<int>(std::count_if(names.begin(), names.end(),
+                                          [&](const auto& n) { return !policy(n).empty(); }));
+  };
+  section.Start("speed tracking", present(speed_policies));
   std::vector<Run> tracking;
   for (const auto& name : speed_policies) {
     if (policy(name).empty()) continue;
@@ -354,7 +381,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
            << "}\n";
     }
     yaml << "policy: " << policy(name).string() << "\n";
-    tracking.push_back(Simulate(name, yaml.str(), models, work / ("tracking_" + name)));
+    tracking.push_back(Simulate(name, yaml.str(), models, work / ("tracking_" + name), section));
   }
   md << "## 2. Speed tracking (Fig. 7)\n\n"
      << "Commanded 0, 0.4, 0.8, 0.4, 0 m/s, " << Fixed(segment, 0)
@@ -375,7 +402,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   // 3. Pushes.
   const double push_start = options.quick ? 4.0 : 6.0, push_duration = 0.35;
   const double push_run = options.quick ? 8.0 : 15.0;
-  std::printf("pushes\n");
+
   std::vector<Run> pushes;
   std::vector<Recovery> recoveries;
   // (policy, fallback policy or "")
@@ -399,15 +426,22 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     if (!fallback.empty()) yaml << "fallback_policy: " << policy(fallback).string() << "\n";
     return yaml.str();
   };
+  // Runs of (policy, fallback) pairs whose policies are all there.
+  const auto pairs_present = [&](const std::vector<std::pair<std::string, std::string>>& pairs) {
+    return static_cast<int>(std::count_if(pairs.begin(), pairs.end(), [&](const auto& p) {
+      return !policy(p.first).empty() && (p.second.empty() || !policy(p.second).empty());
+    }));
+  };
+  section.Start("pushes", 2 * pairs_present(push_policies));
   for (const auto& [name, fallback] : push_policies) {
     if (policy(name).empty() || (!fallback.empty() && policy(fallback).empty())) continue;
     const std::string run = name + (fallback.empty() ? "" : "+" + fallback);
     for (double force : {200.0, -200.0}) {
       const std::string label = run + (force > 0 ? " forward" : " backward");
       const std::string folder = name + (fallback.empty() ? "" : "_fallback_" + fallback);
-      pushes.push_back(
-          Simulate(label, push_yaml(name, fallback, force, push_start), models,
-                   work / ("push_" + folder + (force > 0 ? "_forward" : "_backward"))));
+      pushes.push_back(Simulate(label, push_yaml(name, fallback, force, push_start), models,
+                                work / ("push_" + folder + (force > 0 ? "_forward" : "_backward")),
+                                section));
       recoveries.push_back(PushRecovery(pushes.back(), push_start + push_duration, 0.1));
     }
   }
@@ -439,7 +473,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
 
   // The push envelope: how large a push each policy survives wherever in a
   // step it comes (start times spread over about one step, 0.35 s).
-  std::printf("push envelope\n");
+
   const std::vector<double> envelope_forces =
       options.quick ? std::vector<double>{200, 300}
                     : std::vector<double>{150, 200, 250, 300, 350, 400, 500};
@@ -456,13 +490,17 @@ int WriteResultsReport(const ResultsReportOptions& options) {
         "Forces grow until none survives.\n\n"
      << "| run | direction | largest survived from every start (N) | survived starts per force |\n"
      << "|---|---|---|---|\n";
+  section.Start("push envelope",
+                2 * pairs_present(envelope_policies) *
+                    static_cast<int>(envelope_forces.size() * envelope_phases.size()));
   for (const auto& [name, fallback] : envelope_policies) {
     if (policy(name).empty() || (!fallback.empty() && policy(fallback).empty())) continue;
     const std::string run = name + (fallback.empty() ? "" : "+" + fallback);
     for (const double sign : {1.0, -1.0}) {
       double largest = 0;
       std::ostringstream counts;
-      for (const double force : envelope_forces) {
+      for (std::size_t f = 0; f < envelope_forces.size(); ++f) {
+        const double force = envelope_forces[f];
         int survived = 0;
         for (const double phase : envelope_phases) {
           const std::string folder = "envelope_" + name + (fallback.empty() ? "" : "_" + fallback) +
@@ -470,14 +508,18 @@ int WriteResultsReport(const ResultsReportOptions& options) {
                                      std::to_string(static_cast<int>(std::lround(phase * 100)));
           const Run r = Simulate(run + " " + Fixed(sign * force, 0) + " N +" + Fixed(phase, 2),
                                  push_yaml(name, fallback, sign * force, push_start + phase),
-                                 models, work / folder);
+                                 models, work / folder, section);
           survived += r.result.summary.fell ? 0 : 1;
         }
         counts << (counts.tellp() > 0 ? ", " : "") << Fixed(force, 0) << ": " << survived << "/"
                << envelope_phases.size();
         if (survived == static_cast<int>(envelope_phases.size()) && force > largest)
           largest = force;
-        if (survived == 0) break;
+        if (survived == 0) {  // the larger forces are not run
+          section.Skipped(
+              static_cast<int>((envelope_forces.size() - f - 1) * envelope_phases.size()));
+          break;
+        }
       }
       md << "| " << run << " | " << (sign > 0 ? "forward" : "backward") << " | "
          << (largest > 0 ? Fixed(largest, 0) : "none") << " | " << counts.str() << " |\n";
@@ -486,12 +528,13 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   md << "\n";
 
   // 4. Slopes.
-  std::printf("slopes\n");
+  const std::vector<std::string> slope_policies = {"speed_li", "terrain_bili",
+                                                   "terrain_bili_dense"};
+  section.Start("slopes", 2 * present(slope_policies));
   std::vector<Run> slopes;
   std::vector<std::pair<double, double>> slope_speed;
   const double slope_run = options.quick ? 8.0 : 20.0;
-  for (const auto& name :
-       {std::string("speed_li"), std::string("terrain_bili"), std::string("terrain_bili_dense")}) {
+  for (const auto& name : slope_policies) {
     if (policy(name).empty()) continue;
     for (const std::string terrain : {"slope_up10", "slope_down10"}) {
       std::ostringstream yaml;
@@ -499,7 +542,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
            << "\nplant: planar\nduration: " << slope_run << "\nterrain_file: terrains/" << terrain
            << ".yaml\nspeed: 0.5\npolicy: " << policy(name).string() << "\n";
       slopes.push_back(Simulate(name + " " + terrain, yaml.str(), models,
-                                work / ("slope_" + name + "_" + terrain)));
+                                work / ("slope_" + name + "_" + terrain), section));
       slope_speed.push_back(SlopeSpeed(slopes.back(), 2.5, 3.0));
     }
   }
@@ -524,11 +567,28 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     }
   }
   // 5. Recovery from the largest testing perturbations.
-  std::printf("perturbations\n");
   const fs::path test_transitions = models / "gaits/test_transition.jsonl";
   const std::vector<PerturbedStart> starts = fs::exists(test_transitions)
                                                  ? LargestPerturbations(test_transitions, 3)
                                                  : std::vector<PerturbedStart>{};
+  const std::vector<std::string> largest_start_policies = {"speed_li", "transition_nn",
+                                                           "transition_svr", "unified_nn"};
+  const std::vector<std::string> every_start_policies = {"transition_nn", "speed_li"};
+  const std::vector<PerturbedStart> every =
+      !options.quick && !starts.empty()
+          ? LargestPerturbations(test_transitions, std::numeric_limits<std::size_t>::max())
+          : std::vector<PerturbedStart>{};
+  {
+    std::set<std::string> runs;  // each (policy, start) is simulated once
+    for (const auto& [names, list] :
+         {std::pair{&largest_start_policies, &starts}, std::pair{&every_start_policies, &every}}) {
+      for (const std::string& name : *names) {
+        if (policy(name).empty()) continue;
+        for (const PerturbedStart& start : *list) runs.insert(name + " " + start.id);
+      }
+    }
+    section.Start("perturbations", static_cast<int>(runs.size()));
+  }
   // m/s: the acceptance tests' steady-error bound, and twice it (the
   // steady errors of the policies are up to 0.05 m/s themselves).
   constexpr double kConvergedBand = 0.05, kWideBand = 0.1;
@@ -572,7 +632,8 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     std::string dir = start.id;
     std::replace_if(
         dir.begin(), dir.end(), [](char c) { return !std::isalnum(c); }, '_');
-    const Run run = Simulate(key, yaml.str(), models, work / ("perturbed_" + name + "_" + dir));
+    const Run run =
+        Simulate(key, yaml.str(), models, work / ("perturbed_" + name + "_" + dir), section);
     const auto& summary = run.result.summary;
     return start_runs[key] = {StepSpeeds(run), summary.fell, summary.fall_time_s};
   };
@@ -581,8 +642,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
     for (double v : start.optimal_steps) optimal += Fixed(v, 2) + " ";
     md << "| " << start.id << " | optimal (3 steps) | | 3 | 3 | " << optimal << "then "
        << Fixed(start.to, 2) << " |\n";
-    for (const auto& name : {std::string("speed_li"), std::string("transition_nn"),
-                             std::string("transition_svr"), std::string("unified_nn")}) {
+    for (const auto& name : largest_start_policies) {
       if (policy(name).empty()) continue;
       const StartRun s = simulate_start(name, start);
       const std::vector<double>& speeds = s.speeds;
@@ -598,15 +658,13 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   }
   // The paper's claim on every testing perturbation, not only the largest.
   if (!options.quick && !starts.empty()) {
-    const std::vector<PerturbedStart> every =
-        LargestPerturbations(test_transitions, std::numeric_limits<std::size_t>::max());
     md << "\nEvery perturbed start of the testing set (" << every.size()
        << "), the same runs: within one step more than the optimal gait means converged by "
           "step 4.\n\n"
        << "| policy | starts | fell | converged by step 4 (0.1 m/s) | (0.05 m/s) | most steps "
           "(0.1 m/s) | later than step 4 (0.1 m/s) |\n"
        << "|---|---|---|---|---|---|---|\n";
-    for (const auto& name : {std::string("transition_nn"), std::string("speed_li")}) {
+    for (const auto& name : every_start_policies) {
       if (policy(name).empty()) continue;
       int fell = 0, wide = 0, narrow = 0, most = 0;
       std::string late;
@@ -629,6 +687,7 @@ int WriteResultsReport(const ResultsReportOptions& options) {
   }
   if (starts.empty()) md << "(no transition testing library with perturbations)\n";
   systems::WriteFileAtomically(options.out, md.str());
+  section.bar.Finish();
   std::printf("%s: written\n", options.out.c_str());
   return 0;
 }

@@ -82,6 +82,24 @@ TEST(MlpRegressorTest, FitIsReproducibleAndReloadsBitIdentical) {
   a.Fit(x, y);
   b.Fit(x, y);
   EXPECT_EQ(a.parameters(), b.parameters());
+  // Restarts in parallel threads: the same fit.
+  o.jobs = 1;
+  MlpRegressor serial({"v", "h"}, {"a", "b", "c"}, o);
+  serial.Fit(x, y);
+  EXPECT_EQ(serial.parameters(), a.parameters());
+  o.jobs = 3;
+  int reports = 0, last_done = -1, total = 0;
+  o.progress = [&](const FitProgress& p) {
+    ++reports;
+    last_done = p.done;
+    total = p.total;
+  };
+  MlpRegressor threaded({"v", "h"}, {"a", "b", "c"}, o);
+  threaded.Fit(x, y);
+  EXPECT_EQ(threaded.parameters(), a.parameters());
+  EXPECT_EQ(total, 2);  // one unit per restart
+  EXPECT_EQ(last_done, 2);
+  EXPECT_EQ(reports, 3);  // the start and each restart
   const auto reloaded = Regressor::FromJson(nlohmann::json::parse(a.ToJson().dump()), "nn.json");
   const Eigen::Vector2d f(0.37, -0.03);
   EXPECT_EQ(a.Predict(f), reloaded->Predict(f));
@@ -123,6 +141,12 @@ TEST(MlpRegressorTest, CrossValidationChoosesTheWeightDecayFromTheTrainingData) 
   net.Fit(x, y);
   EXPECT_EQ(net.training_report().weight_decay, 1e-4);
   EXPECT_GT(net.training_report().cv_mse, 0.0);
+  o.jobs = 2;  // folds in parallel: the same choice and fit
+  MlpRegressor threaded({"v", "h"}, {"a", "b", "c"}, o);
+  threaded.Fit(x, y);
+  EXPECT_EQ(threaded.training_report().cv_mse, net.training_report().cv_mse);
+  EXPECT_EQ(threaded.parameters(), net.parameters());
+  o.jobs = 0;
   const auto reloaded = Regressor::FromJson(nlohmann::json::parse(net.ToJson().dump()), "nn.json");
   EXPECT_EQ(dynamic_cast<const MlpRegressor&>(*reloaded).training_report().weight_decay, 1e-4);
   o.folds = 30;  // more folds than samples

@@ -63,8 +63,24 @@ TEST(SvrRegressorTest, FitIsReproducibleAndReloadsBitIdentical) {
   SvrRegressor a({"v"}, {"a", "b"}, SmallGrid()), b({"v"}, {"a", "b"}, SmallGrid());
   a.Fit(x, y);
   b.Fit(x, y);
+  // Outputs and grid points on one thread or several: the same models.
+  SvrOptions serial = SmallGrid(), threaded = SmallGrid();
+  serial.jobs = 1;
+  threaded.jobs = 3;
+  int last_done = -1, total = 0;
+  threaded.progress = [&](const FitProgress& p) {
+    last_done = p.done;
+    total = p.total;
+  };
+  SvrRegressor c({"v"}, {"a", "b"}, serial), d({"v"}, {"a", "b"}, threaded);
+  c.Fit(x, y);
+  d.Fit(x, y);
+  EXPECT_EQ(total, 2 * (8 * 4 + 1));  // per output: 8 grid points x 4 folds, then the final fit
+  EXPECT_EQ(last_done, total);
   const auto reloaded = Regressor::FromJson(nlohmann::json::parse(a.ToJson().dump()), "svr.json");
   EXPECT_EQ(reloaded->kind(), "svr_rbf");
+  EXPECT_EQ(c.ToJson(), a.ToJson());
+  EXPECT_EQ(d.ToJson(), a.ToJson());
   for (double v : {-1.1, -0.33, 0.0, 0.71, 1.2}) {
     const Eigen::VectorXd f = Eigen::VectorXd::Constant(1, v);
     EXPECT_EQ(a.Predict(f), b.Predict(f));
