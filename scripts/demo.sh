@@ -5,6 +5,8 @@
 # relative to --out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/build.sh release
+# Only the simulator (its renderer included) is built: the tests, benchmarks
+# and other apps are scripts/test.sh's.
+./scripts/build.sh release marlo-sim
 ./build/release/apps/marlo_sim/marlo-sim --scenario models/scenarios/planar_walk_0.8.yaml \
   --out out/demo --video walk.mp4 "$@"
