@@ -9,11 +9,12 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 #include "apps/common/progress_bar.h"
 #include "apps/marlo_learn/policy_test_report.h"
 #include "apps/marlo_learn/results_report.h"
-#include "learning/parallel_for.h"
 #include "learning/policy_file.h"
 #include "learning/policy_spec.h"
 #include "learning/regression_metrics.h"
@@ -25,7 +26,7 @@ using namespace marlo;
 
 int Train(const fs::path& spec_file, const fs::path& out, int jobs) {
   learning::PolicySpec spec = learning::LoadPolicySpec(spec_file);
-  learning::ResolveJobs(jobs);  // refuses a negative count before the fit
+  if (jobs < 0) throw std::invalid_argument("--jobs: expected >= 0, found " + std::to_string(jobs));
   // On a terminal a bar with an ETA; in a log one line when the fit starts
   // and one when it ends.
   apps::ProgressBar bar;
