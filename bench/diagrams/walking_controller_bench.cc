@@ -17,16 +17,18 @@ namespace {
 
 const std::filesystem::path kModels = std::filesystem::path(MARLO_SOURCE_DIR) / "models";
 
-WalkingControllerConfig ControllerConfig() {
+WalkingControllerConfig ControllerConfig(bool planar) {
   WalkingControllerConfig config;
+  config.planar = planar;
   config.urdf = kModels / "marlo/marlo.urdf";
   config.policy = kModels / "gaits/train_periodic.jsonl";
   return config;
 }
 
-std::vector<systems::MarloSensorMessage> RecordWalk(double seconds) {
+std::vector<systems::MarloSensorMessage> RecordWalk(double seconds, bool planar) {
   WalkingSimulationConfig config;
-  config.controller = ControllerConfig();
+  config.controller = ControllerConfig(planar);
+  config.plant.planar = planar;
   config.speed_profile = {{0.0, 0.8}};
   WalkingSimulation sim = MakeWalkingSimulation(config);
   systems::Simulator simulator(*sim.diagram, sim.CreateInitialContext());
@@ -42,8 +44,11 @@ std::vector<systems::MarloSensorMessage> RecordWalk(double seconds) {
 }
 
 void BM_WalkingControllerTick(benchmark::State& state) {
-  static const std::vector<systems::MarloSensorMessage> messages = RecordWalk(2.0);
-  auto controller = MakeWalkingController(ControllerConfig());
+  // range(0): 1 the planar controller on a planar walk, 0 the 3D controller
+  // (lateral foot placement and heading) on a 3D walk.
+  const bool planar = state.range(0) != 0;
+  const std::vector<systems::MarloSensorMessage> messages = RecordWalk(2.0, planar);
+  auto controller = MakeWalkingController(ControllerConfig(planar));
   systems::Simulator simulator(*controller);
   systems::Context& context = simulator.get_mutable_context();
   controller->GetInputPort("command").FixValue(&context, systems::OperatorCommand{0.8, false});
@@ -67,7 +72,7 @@ void BM_WalkingControllerTick(benchmark::State& state) {
   state.counters["p50_us"] = ticks[ticks.size() / 2];
   state.counters["p99_us"] = ticks[ticks.size() * 99 / 100];
 }
-BENCHMARK(BM_WalkingControllerTick)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_WalkingControllerTick)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace marlo::diagrams
