@@ -312,7 +312,7 @@ TEST_P(Push3DHeadingAcceptance, TurnsAtMostTwentyDegrees) {
 
 // Measured (docs/walking-controller.md, "The 3D acceptance"): the backward
 // push is survived from all 8 times and its speed recovers, but the heading
-// turns by up to 44 deg (33.7, 44.2, 37.8 and 20.5 deg from 4 of the 8
+// turns by up to 44 deg (33.7, 44.2, 37.9 and 20.5 deg from 4 of the 8
 // times); the forward push and the 150 N lateral push fall from 5 of 8
 // times (the lateral one: the swing leg cannot cross under the body towards
 // the stance side).
