@@ -122,32 +122,26 @@ std::string OperatorConsole::HandleMessage(const std::string& text) {
   in >> magic >> version >> command;
   double speed = 0, heading = 0;
   std::string error;
+  // The command's number, within +-limit; else `error` says so.
+  const auto read_number = [&](double limit, const char* range, double* number) {
+    std::string value;
+    in >> value;
+    std::size_t used = 0;
+    try {
+      *number = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !(std::abs(*number) <= limit)) {
+      error = command + ": expected a number in " + range + ", found \"" + value + "\"";
+    }
+  };
   if (magic != "MRLO-OP" || version != "1") {
     error = "expected \"MRLO-OP 1 <command>\"";
   } else if (command == "speed") {
-    std::string value;
-    in >> value;
-    std::size_t used = 0;
-    try {
-      speed = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != value.size() || !(std::abs(speed) <= kMaxSpeed)) {
-      error = "speed: expected a number in [-2, 2] m/s, found \"" + value + "\"";
-    }
+    read_number(kMaxSpeed, "[-2, 2] m/s", &speed);
   } else if (command == "heading") {
-    std::string value;
-    in >> value;
-    std::size_t used = 0;
-    try {
-      heading = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != value.size() || !(std::abs(heading) <= kMaxHeading)) {
-      error = "heading: expected a number in [-3600, 3600] deg, found \"" + value + "\"";
-    }
+    read_number(kMaxHeading, "[-3600, 3600] deg", &heading);
   } else if (command != "walk" && command != "stand" && command != "damping" &&
              command != "estop") {
     error = "unknown command \"" + command +
