@@ -17,7 +17,7 @@ ControllerLoop AddControllerLoop(systems::DiagramBuilder& builder,
   loop.operator_source = live_command
                              ? builder.AddSystem<OperatorCommandSource>(std::move(live_command))
                              : builder.AddSystem<OperatorCommandSource>(speed_profile);
-  loop.log_row = builder.AddSystem<WalkingLogVector>(std::move(terrain), 0.35);
+  loop.log_row = builder.AddSystem<WalkingLogVector>(std::move(terrain), controller.step_duration);
   loop.log = builder.AddSystem<systems::VectorLogSink>(
       "log", static_cast<int>(WalkingLogColumns().size()), log_period, WalkingLogColumns());
 

@@ -1,5 +1,6 @@
 #include "diagrams/walking_controller.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "plants/model/marlo_kinematics.h"
@@ -21,6 +22,11 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
     throw std::invalid_argument("WalkingControllerConfig: period must be positive, got " +
                                 std::to_string(config.period));
   }
+  if (!(config.step_duration > 0) || !std::isfinite(config.step_duration)) {
+    throw std::invalid_argument(
+        "WalkingControllerConfig: step_duration must be positive and finite, got " +
+        std::to_string(config.step_duration));
+  }
   const plants::RobotDescription robot = plants::LoadRobotDescription(config.urdf);
   const plants::MarloLegGeometry geometry = plants::MarloLegGeometryFrom(robot);
   auto model = std::make_shared<const plants::PlanarRigidModel>(robot);
@@ -30,6 +36,7 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   DiagramBuilder builder("walking_controller");
   StateEstimatorConfig estimator_config;
   estimator_config.period = config.period;
+  estimator_config.step_duration = config.step_duration;
   estimator_config.initial_step_speed = config.initial_step_speed;
   estimator_config.upper_segment = geometry.thigh_length;
   estimator_config.lower_segment = geometry.lower_leg_length;
@@ -44,9 +51,11 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   auto* policy = builder.AddSystem<GaitPolicy>(regressor, policy_config, "policy", fallback);
   GaitSupervisorConfig supervisor_config;
   supervisor_config.period = config.period;
+  supervisor_config.step_duration = config.step_duration;
   supervisor_config.foot_placement_gain = config.step_foot_placement_gain;
   auto* supervisor = builder.AddSystem<GaitSupervisor>(supervisor_config);
   HzdTrackerConfig tracker_config;
+  tracker_config.step_duration = config.step_duration;
   tracker_config.leg_gear_ratio = model->gear_ratio();
   tracker_config.leg_torque_limit = model->motor_torque_limit();
   tracker_config.foot_placement_gain = config.foot_placement_gain;
@@ -84,7 +93,9 @@ std::unique_ptr<systems::Diagram> MakeWalkingController(const WalkingControllerC
   if (config.planar) {
     builder.ExportOutput(tracker->GetOutputPort("motor_torque"), "motor_torque");
   } else {
-    auto* lateral = builder.AddSystem<LateralFootPlacement>(config.lateral);
+    LateralFootPlacementConfig lateral_config = config.lateral;
+    lateral_config.step_duration = config.step_duration;
+    auto* lateral = builder.AddSystem<LateralFootPlacement>(lateral_config);
     auto* sum = builder.AddSystem<Adder>("motor_torque_sum", 2, kNumMotors);
     builder.Connect(estimator->GetOutputPort("control_state"),
                     lateral->GetInputPort("control_state"));

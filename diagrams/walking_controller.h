@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "gait/bezier.h"
 #include "systems/controllers/lateral_foot_placement.h"
 #include "systems/framework/diagram.h"
 
@@ -30,6 +31,10 @@ struct WalkingControllerConfig {
   // are outside its trained range (systems/policy/gait_policy.h).
   std::filesystem::path fallback_policy;
   double period = 1e-3;  // s, the control rate
+  // s, T of the policy's gaits: the one value every block of the diagram
+  // (estimator, supervisor, tracker, lateral foot placement) and the log's
+  // phase take.
+  double step_duration = gait::kStepDuration;
   // The speed of the walk the controller starts in, if known (StateEstimator):
   // a simulation starts on a periodic gait. NaN: unknown (the robot).
   double initial_step_speed = std::numeric_limits<double>::quiet_NaN();
@@ -64,7 +69,8 @@ struct WalkingControllerConfig {
   double swing_retraction_rate = 2.0;
   double swing_retraction_max = 0.2;
   // 3D only: the hip abduction control (systems/controllers/lateral_foot_placement.h);
-  // the planar controller holds the hips at zero instead.
+  // the planar controller holds the hips at zero instead. Its step_duration
+  // is this config's.
   systems::LateralFootPlacementConfig lateral;
 };
 

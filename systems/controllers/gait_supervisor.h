@@ -59,6 +59,7 @@ struct GaitSupervisorConfig {
 class GaitSupervisor final : public LeafSystem {
  public:
   explicit GaitSupervisor(const GaitSupervisorConfig& config = {}, std::string name = "supervisor");
+  const GaitSupervisorConfig& config() const { return config_; }
 
   // The re-based alpha for a step starting at `state` (exposed for tests).
   Eigen::Matrix<double, 30, 1> Rebase(const Eigen::Matrix<double, 30, 1>& alpha,

@@ -106,6 +106,7 @@ class HzdTracker final : public LeafSystem {
   // The heading feedback's change of the swing leg's desired angle (rad).
   double HeadingOffset(const ControlState& state, const TrackerCommand& command,
                        double speed_error) const;
+  const HzdTrackerConfig& config() const { return config_; }
   // The enforced coordinates, in order (every index of q but free_joint).
   const std::array<int, 4>& enforced() const { return enforced_; }
 

@@ -72,6 +72,7 @@ class LateralFootPlacement final : public LeafSystem {
                                       const TrackerCommand& command) const;
   // The torso's lateral velocity over the stance foot, m/s (+y is left).
   double LateralVelocity(const ControlState& state) const;
+  const LateralFootPlacementConfig& config() const { return config_; }
 
  private:
   void CalcTorque(const Context& context, Eigen::VectorXd* torque) const;
