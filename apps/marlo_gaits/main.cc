@@ -26,6 +26,7 @@
 #include <sstream>
 #include <thread>
 #include "apps/common/gnuplot_figure.h"
+#include "apps/common/progress_bar.h"
 
 #include "gait/gait_builder.h"
 #include "gait/gait_library.h"
@@ -42,20 +43,12 @@ namespace fs = std::filesystem;
 using namespace marlo;
 using Json = nlohmann::ordered_json;
 
-std::string FormatDuration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "--";
-  const int s = static_cast<int>(std::round(seconds));
-  char buf[32];
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%dh%02dm", s / 3600, (s / 60) % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%dm%02ds", s / 60, s % 60);
-  }
-  return buf;
-}
+using apps::FormatDuration;
 
-// A progress bar on stderr: redrawn in place on a terminal, a line every
-// 5 % otherwise (logs of cluster jobs).
+// The gait build's own progress bar on stderr (its line has the builder's
+// solved and failed counts and its failures; apps/common/progress_bar.h is
+// the stage bar of marlo-learn): redrawn in place on a terminal, a line
+// every 5 % otherwise (logs of cluster jobs).
 class ProgressBar {
  public:
   ProgressBar() : tty_(::isatty(STDERR_FILENO) != 0) {}
